@@ -1,0 +1,12 @@
+add_library(abrade_core
+  case_file.cpp
+  case_keys.cpp
+  named_sets.cpp
+  neighbour_grid.cpp
+  packing.cpp
+  shape.cpp
+  body_builder.cpp
+  progress.cpp
+)
+target_link_libraries(abrade_core PUBLIC abrade_options Eigen3::Eigen OpenMP::OpenMP_CXX
+                                  PRIVATE toml11::toml11)

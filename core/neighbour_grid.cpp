@@ -1,0 +1,81 @@
+#include "core/neighbour_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace abrade::core {
+
+Eigen::Vector3i NeighbourGrid::cell_coords(const Vec3& p) const {
+    Eigen::Vector3i c;
+    for (int a = 0; a < 3; ++a) {
+        const int v = static_cast<int>(std::floor((p[a] - origin_[a]) * inv_cell_));
+        c[a] = std::clamp(v, 0, dims_[a] - 1);
+    }
+    return c;
+}
+
+long NeighbourGrid::cell_of(const Vec3& p) const {
+    const Eigen::Vector3i c = cell_coords(p);
+    return (static_cast<long>(c.z()) * dims_.y() + c.y()) * dims_.x() + c.x();
+}
+
+void NeighbourGrid::build(std::span<const Vec3> points, double cell_size) {
+    Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
+    for (const Vec3& p : points) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    if (points.empty()) lo = hi = Vec3::Zero();
+    origin_ = lo;
+    inv_cell_ = 1.0 / cell_size;
+    for (int a = 0; a < 3; ++a)
+        dims_[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) * inv_cell_)) + 1);
+    const long n_cells = static_cast<long>(dims_.x()) * dims_.y() * dims_.z();
+    start_.assign(static_cast<size_t>(n_cells) + 1, 0);
+    std::vector<long> cell(points.size());
+    for (size_t i = 0; i < points.size(); ++i) {
+        cell[i] = cell_of(points[i]);
+        ++start_[static_cast<size_t>(cell[i]) + 1];
+    }
+    for (long c = 0; c < n_cells; ++c) start_[c + 1] += start_[c];
+    order_.resize(points.size());
+    std::vector<Index> fill(start_.begin(), start_.end() - 1);
+    for (size_t i = 0; i < points.size(); ++i) order_[fill[cell[i]]++] = static_cast<Index>(i);
+}
+
+NeighbourList build_neighbour_list(std::span<const Vec3> positions, std::span<const double> radii,
+                                   double skin) {
+    const auto n = static_cast<Index>(positions.size());
+    double r_max = 0.0;
+    for (const double r : radii) r_max = std::max(r_max, r);
+    NeighbourGrid grid;
+    grid.build(positions, 2.0 * r_max + skin);
+
+    // Count, then fill: rows are written by their own element only.
+    NeighbourList list;
+    list.offset.assign(static_cast<size_t>(n) + 1, 0);
+    auto visit = [&](Index i, auto&& emit) {
+        grid.for_each_near(positions[i], [&](Index j) {
+            if (j == i) return;
+            const double cut = radii[i] + radii[j] + skin;
+            if ((positions[i] - positions[j]).squaredNorm() < cut * cut) emit(j);
+        });
+    };
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+        Index count = 0;
+        visit(i, [&](Index) { ++count; });
+        list.offset[i + 1] = count;
+    }
+    for (Index i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
+    list.index.resize(static_cast<size_t>(list.offset[n]));
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+        Index k = list.offset[i];
+        visit(i, [&](Index j) { list.index[k++] = j; });
+        std::sort(list.index.begin() + list.offset[i], list.index.begin() + list.offset[i + 1]);
+    }
+    return list;
+}
+
+} // namespace abrade::core

@@ -1,0 +1,61 @@
+#pragma once
+// Uniform cell grid over element centres, and the full (both-direction) neighbour
+// list built from it. Rows are sorted, so a per-element gather over its row is in
+// a fixed order: sums do not depend on the thread count.
+#include "core/types.hpp"
+
+#include <span>
+#include <vector>
+
+namespace abrade::core {
+
+class NeighbourGrid {
+  public:
+    /// Bins the points into cubic cells of edge cell_size.
+    void build(std::span<const Vec3> points, double cell_size);
+    /// Calls f(j) for every point j in the 27 cells around p (including those far apart).
+    template <class F> void for_each_near(const Vec3& p, F&& f) const;
+    /// Linear cell index of a point (for spatial sorting).
+    long cell_of(const Vec3& p) const;
+    Eigen::Vector3i cell_coords(const Vec3& p) const;
+
+  private:
+    Vec3 origin_ = Vec3::Zero();
+    double inv_cell_ = 1.0;
+    Eigen::Vector3i dims_ = Eigen::Vector3i::Ones();
+    std::vector<Index> start_;  ///< first slot of each cell in order_, size cells + 1
+    std::vector<Index> order_;  ///< point indices sorted by cell
+};
+
+/// Full neighbour list in compressed rows: pairs with centre distance below
+/// r_i + r_j + skin. Row i lists j in increasing order.
+struct NeighbourList {
+    std::vector<Index> offset; ///< size n + 1
+    std::vector<Index> index;
+    std::span<const Index> row(Index i) const {
+        return {index.data() + offset[i], static_cast<size_t>(offset[i + 1] - offset[i])};
+    }
+};
+
+NeighbourList build_neighbour_list(std::span<const Vec3> positions, std::span<const double> radii,
+                                   double skin);
+
+template <class F> void NeighbourGrid::for_each_near(const Vec3& p, F&& f) const {
+    const Eigen::Vector3i c = cell_coords(p);
+    for (int dz = -1; dz <= 1; ++dz) {
+        const int z = c.z() + dz;
+        if (z < 0 || z >= dims_.z()) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+            const int y = c.y() + dy;
+            if (y < 0 || y >= dims_.y()) continue;
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int x = c.x() + dx;
+                if (x < 0 || x >= dims_.x()) continue;
+                const long cell = (static_cast<long>(z) * dims_.y() + y) * dims_.x() + x;
+                for (Index s = start_[cell]; s < start_[cell + 1]; ++s) f(order_[s]);
+            }
+        }
+    }
+}
+
+} // namespace abrade::core

@@ -1,0 +1,282 @@
+#include "core/packing.hpp"
+
+#include "core/neighbour_grid.hpp"
+#include "core/rng.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <stdexcept>
+
+namespace abrade::core {
+
+double mean_radius_for_count(const Shape& shape, Index n, double dispersion, double fraction) {
+    // E[(1 + d u)^3] = 1 + d^2 for u uniform in [-1, 1].
+    const double mean_cube = 1.0 + dispersion * dispersion;
+    return std::cbrt(fraction * shape.volume() / (4.0 / 3.0 * kPi * n * mean_cube));
+}
+
+Index count_for_mean_radius(const Shape& shape, double radius, double dispersion,
+                            double fraction) {
+    const double mean_cube = 1.0 + dispersion * dispersion;
+    const double v = 4.0 / 3.0 * kPi * radius * radius * radius * mean_cube;
+    return static_cast<Index>(std::llround(fraction * shape.volume() / v));
+}
+
+namespace {
+
+// Lens volume of two spheres of radii a, b at centre distance d < a + b.
+double lens_volume(double a, double b, double d) {
+    const double h = a + b - d;
+    if (h <= 0) return 0.0;
+    if (d <= std::abs(a - b)) return 4.0 / 3.0 * kPi * std::pow(std::min(a, b), 3);
+    return kPi * h * h * (d * d + 2 * d * (a + b) - 3 * (a - b) * (a - b)) / (12 * d);
+}
+
+// Interleaves the bits of three 21-bit cell coordinates (z-order curve).
+std::uint64_t morton(const Eigen::Vector3i& c) {
+    auto spread = [](std::uint64_t v) {
+        v &= 0x1fffff;
+        v = (v | v << 32) & 0x1f00000000ffffULL;
+        v = (v | v << 16) & 0x1f0000ff0000ffULL;
+        v = (v | v << 8) & 0x100f00f00f00f00fULL;
+        v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+        v = (v | v << 2) & 0x1249249249249249ULL;
+        return v;
+    };
+    return spread(c.x()) | spread(c.y()) << 1 | spread(c.z()) << 2;
+}
+
+// FIRE minimisation of the overlap energy, in units where R_mean = 1 and k = 1.
+struct Relaxer {
+    const Shape& shape; // scaled to units of R_mean
+    std::vector<Vec3>& x;
+    const std::vector<double>& r;
+    std::vector<Vec3> v, f;
+    NeighbourList list;
+    std::vector<Vec3> x_at_build;
+    double skin = 0.3;
+
+    void rebuild() {
+        list = build_neighbour_list(x, r, skin);
+        x_at_build = x;
+    }
+    void maybe_rebuild() {
+        double worst = 0.0;
+        for (size_t i = 0; i < x.size(); ++i)
+            worst = std::max(worst, (x[i] - x_at_build[i]).squaredNorm());
+        if (4.0 * worst > skin * skin) rebuild();
+    }
+    // Gather per element: each row sums its own pairs, in row order.
+    double forces() {
+        const auto n = static_cast<Index>(x.size());
+        double f_max = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : f_max)
+        for (Index i = 0; i < n; ++i) {
+            Vec3 fi = Vec3::Zero();
+            for (const Index j : list.row(i)) {
+                const Vec3 dx = x[i] - x[j];
+                const double d = dx.norm();
+                const double overlap = r[i] + r[j] - d;
+                if (overlap > 0 && d > 0) fi += overlap / d * dx;
+            }
+            fi += shape.wall_push(x[i], r[i]);
+            f[i] = fi;
+            f_max = std::max(f_max, fi.norm());
+        }
+        return f_max;
+    }
+    int run(int max_iterations, double tolerance, const ProgressFn& progress, double& residual) {
+        const size_t n = x.size();
+        v.assign(n, Vec3::Zero());
+        f.assign(n, Vec3::Zero());
+        rebuild();
+        const double dt_max = 0.2, max_step = 0.1;
+        double dt = 0.05, alpha = 0.1;
+        int n_positive = 0, it = 0;
+        residual = forces();
+        for (; it < max_iterations && residual > tolerance; ++it) {
+            double power = 0.0, vv = 0.0, ff = 0.0;
+            for (size_t i = 0; i < n; ++i) {
+                power += f[i].dot(v[i]);
+                vv += v[i].squaredNorm();
+                ff += f[i].squaredNorm();
+            }
+            if (power > 0) {
+                if (++n_positive > 5) {
+                    dt = std::min(1.1 * dt, dt_max);
+                    alpha *= 0.99;
+                }
+            } else {
+                n_positive = 0;
+                dt *= 0.5;
+                alpha = 0.1;
+                for (Vec3& vi : v) vi.setZero();
+                vv = 0.0;
+            }
+            const double mix = ff > 0 ? alpha * std::sqrt(vv / ff) : 0.0;
+            for (size_t i = 0; i < n; ++i) {
+                v[i] = (1 - alpha) * v[i] + mix * f[i] + dt * f[i];
+                Vec3 step = dt * v[i];
+                const double len = step.norm();
+                if (len > max_step) step *= max_step / len; // no jumps through neighbours
+                x[i] += step;
+            }
+            maybe_rebuild();
+            residual = forces();
+            if (progress && it % 500 == 0)
+                progress(std::min(1.0, static_cast<double>(it) / max_iterations), "relaxing");
+        }
+        return it;
+    }
+};
+
+} // namespace
+
+Body pack(const PackingParams& p, const ProgressFn& progress) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (p.dispersion < 0 || p.dispersion >= 1)
+        throw std::invalid_argument("dispersion must be in [0, 1)");
+    const double r_mean = p.target_count > 0 ? mean_radius_for_count(p.shape, p.target_count,
+                                                                      p.dispersion, p.packing_fraction)
+                                             : p.radius_mean;
+    const Index n = p.target_count > 0
+                        ? p.target_count
+                        : count_for_mean_radius(p.shape, r_mean, p.dispersion, p.packing_fraction);
+    if (n < 1) throw std::invalid_argument("the body holds no element at this radius");
+
+    Rng rng(p.seed);
+    std::vector<double> r(static_cast<size_t>(n));
+    for (double& ri : r) ri = 1.0 + p.dispersion * rng.uniform(-1.0, 1.0);
+    if (p.target_count > 0) {
+        // Scale the drawn radii so the nominal fraction is met exactly.
+        double sum_cube = 0.0;
+        for (const double ri : r) sum_cube += ri * ri * ri;
+        const double want = p.packing_fraction * p.shape.volume() / (4.0 / 3.0 * kPi) /
+                            (r_mean * r_mean * r_mean);
+        const double s = std::cbrt(want / sum_cube);
+        for (double& ri : r) ri *= s;
+    }
+
+    // Work in units of the mean radius.
+    Shape unit = p.shape;
+    unit.radius /= r_mean;
+    unit.height /= r_mean;
+    unit.size /= r_mean;
+    const Vec3 lo = unit.bbox_min(), hi = unit.bbox_max();
+    std::vector<Vec3> x(static_cast<size_t>(n));
+    for (Index i = 0; i < n; ++i) {
+        Vec3 c;
+        int tries = 0;
+        do {
+            c = Vec3(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()),
+                     rng.uniform(lo.z(), hi.z()));
+        } while (unit.signed_distance(c) > -r[i] && ++tries < 10000);
+        x[i] = c;
+    }
+
+    Relaxer relax{unit, x, r, {}, {}, {}, {}};
+    double residual = 0.0;
+    const int iterations = relax.run(p.max_iterations, p.force_tolerance, progress, residual);
+
+    // Spatial order: sort by z-order of 2-radius cells, so neighbours sit close in memory.
+    NeighbourGrid grid;
+    grid.build(x, 2.0);
+    std::vector<std::uint64_t> key(static_cast<size_t>(n));
+    for (Index i = 0; i < n; ++i) key[i] = morton(grid.cell_coords(x[i]));
+    std::vector<Index> order(static_cast<size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](Index a, Index b) { return key[a] < key[b]; });
+
+    Body body;
+    body.shape = p.shape;
+    body.elements.radius.resize(static_cast<size_t>(n));
+    body.elements.position.resize(static_cast<size_t>(n));
+    for (Index k = 0; k < n; ++k) {
+        body.elements.radius[k] = r[order[k]] * r_mean;
+        body.elements.position[k] = x[order[k]] * r_mean;
+    }
+    bond_touching_pairs(body, p.bond_gap);
+    body.report.iterations = iterations;
+    body.report.residual_force = residual;
+    body.report.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    body.fingerprint = fingerprint(p);
+    return body;
+}
+
+void bond_touching_pairs(Body& body, double bond_gap) {
+    const auto& pos = body.elements.position;
+    const auto& rad = body.elements.radius;
+    const Index n = body.elements.size();
+    double r_max = 0.0;
+    for (Index i = 0; i < n; ++i) r_max = std::max(r_max, rad[i]);
+    const NeighbourList list = build_neighbour_list(pos, rad, bond_gap * r_max);
+    BeamStore beams;
+    for (Index i = 0; i < n; ++i) {
+        for (const Index j : list.row(i)) {
+            if (j <= i) continue;
+            const double d = (pos[i] - pos[j]).norm();
+            const double gap = d - rad[i] - rad[j];
+            if (gap < bond_gap * 0.5 * (rad[i] + rad[j])) {
+                beams.i.push_back(i);
+                beams.j.push_back(j);
+                beams.length0.push_back(d);
+            }
+        }
+    }
+    body.beams = std::move(beams);
+    measure_packing(body);
+}
+
+void measure_packing(Body& body) {
+    const auto& pos = body.elements.position;
+    const auto& rad = body.elements.radius;
+    const Index n = body.elements.size();
+    double sum_r = 0.0, sum_v = 0.0, lens = 0.0, max_overlap = 0.0, sum_overlap = 0.0;
+    for (Index i = 0; i < n; ++i) {
+        sum_r += rad[i];
+        sum_v += body.elements.volume(i);
+    }
+    for (Index k = 0; k < body.beams.size(); ++k) {
+        const Index i = body.beams.i[k], j = body.beams.j[k];
+        const double d = (pos[i] - pos[j]).norm();
+        const double overlap = std::max(0.0, rad[i] + rad[j] - d) / std::min(rad[i], rad[j]);
+        max_overlap = std::max(max_overlap, overlap);
+        sum_overlap += overlap;
+        lens += lens_volume(rad[i], rad[j], d);
+    }
+    PackingReport& rep = body.report;
+    rep.n_elements = n;
+    rep.n_beams = body.beams.size();
+    rep.mean_radius = n > 0 ? sum_r / n : 0.0;
+    rep.packing_fraction = sum_v / body.shape.volume();
+    rep.packing_fraction_net = (sum_v - lens) / body.shape.volume();
+    rep.mean_coordination = n > 0 ? 2.0 * rep.n_beams / n : 0.0;
+    rep.max_overlap = max_overlap;
+    rep.mean_overlap = rep.n_beams > 0 ? sum_overlap / rep.n_beams : 0.0;
+}
+
+std::uint64_t fingerprint(const PackingParams& p) {
+    // FNV-1a over the parameters that decide the body.
+    std::uint64_t h = 1469598103934665603ULL;
+    auto mix = [&h](const void* data, size_t len) {
+        const auto* b = static_cast<const unsigned char*>(data);
+        for (size_t k = 0; k < len; ++k) h = (h ^ b[k]) * 1099511628211ULL;
+    };
+    const int kind = static_cast<int>(p.shape.kind);
+    mix(&kind, sizeof kind);
+    for (const double v : {p.shape.radius, p.shape.height, p.shape.size.x(), p.shape.size.y(),
+                           p.shape.size.z(), p.radius_mean, p.dispersion, p.packing_fraction,
+                           p.bond_gap, p.force_tolerance})
+        mix(&v, sizeof v);
+    mix(&p.target_count, sizeof p.target_count);
+    mix(&p.seed, sizeof p.seed);
+    mix(&p.max_iterations, sizeof p.max_iterations);
+    return h;
+}
+
+} // namespace abrade::core

@@ -1,0 +1,47 @@
+#pragma once
+// Dense random packing of polydisperse spheres inside a shape.
+//
+// Method (documented in the README): radii are drawn uniformly within
+// +-dispersion of the mean; centres are placed uniformly at random inside the
+// shape; then the overlap energy  E = sum 1/2 (r_i + r_j - d_ij)^2 + walls
+// is minimised with FIRE (Bitzek et al. 2006), a quench from a random state as in
+// O'Hern et al. (2003). The minimum is a jammed, isotropic packing whose residual
+// overlaps are reported. Everything runs in a fixed order (gather per element),
+// so the same parameters give the same body bit for bit on any thread count.
+#include "core/body.hpp"
+
+#include <cstdint>
+#include <functional>
+
+namespace abrade::core {
+
+struct PackingParams {
+    Shape shape;
+    double radius_mean = 0.0; ///< m; used when target_count is 0
+    Index target_count = 0;   ///< if > 0, the mean radius follows from it
+    double dispersion = 0.25; ///< half width of the uniform radius spread, relative
+    std::uint64_t seed = 1;
+    double packing_fraction = 0.64; ///< nominal fraction the radii are drawn for
+    double bond_gap = 0.02;         ///< pairs closer than this gap (relative to mean pair radius) bond
+    int max_iterations = 30000;
+    double force_tolerance = 1e-4; ///< relative to k R_mean
+};
+
+using ProgressFn = std::function<void(double fraction_done, const std::string& what)>;
+
+/// Mean radius that puts n elements of the given dispersion into the shape at the fraction.
+double mean_radius_for_count(const Shape& shape, Index n, double dispersion, double fraction);
+/// Element count for a mean radius.
+Index count_for_mean_radius(const Shape& shape, double radius, double dispersion, double fraction);
+
+Body pack(const PackingParams& params, const ProgressFn& progress = {});
+
+/// Joins every pair closer than the bond gap; fills body.beams and the report's beam figures.
+void bond_touching_pairs(Body& body, double bond_gap);
+
+/// Fills the report's figures (fraction, coordination, overlaps) from elements and beams.
+void measure_packing(Body& body);
+
+std::uint64_t fingerprint(const PackingParams& params);
+
+} // namespace abrade::core

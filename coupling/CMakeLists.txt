@@ -1,0 +1,6 @@
+add_library(abrade_coupling run_case.cpp)
+target_link_libraries(abrade_coupling PUBLIC abrade_core abrade_viz
+                                      PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(abrade main.cpp)
+target_link_libraries(abrade PRIVATE abrade_coupling CLI11::CLI11)

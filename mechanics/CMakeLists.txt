@@ -1,0 +1,1 @@
+# mechanics: issue 3

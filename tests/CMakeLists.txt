@@ -1,0 +1,26 @@
+include(GoogleTest)
+
+# abrade_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, its
+# tests registered with ctest under the label, run from the repository root.
+function(abrade_test name label)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE abrade_options GTest::gtest_main ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    ABRADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ABRADE_EXE="$<TARGET_FILE:abrade>"
+    ABRADE_PYTHON="/usr/bin/python3")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES LABELS ${label} TIMEOUT ${T_TIMEOUT}
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(cli)
+add_subdirectory(validation)
+if(ABRADE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

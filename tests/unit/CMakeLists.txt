@@ -1,0 +1,5 @@
+abrade_test(unit_core unit SOURCES test_case_file.cpp test_shape.cpp test_packing.cpp
+            test_neighbour_grid.cpp LIBS abrade_core)
+abrade_test(unit_viz unit SOURCES test_body_file.cpp test_vtk_series.cpp
+            LIBS abrade_viz ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS unit_viz MODULES ${VTK_LIBRARIES})

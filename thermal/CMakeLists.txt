@@ -1,0 +1,1 @@
+# thermal: issue 4
