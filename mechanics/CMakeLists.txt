@@ -1,1 +1,7 @@
-# mechanics: issue 3
+add_library(abrade_mechanics
+  cohesive_beams.cpp
+  element_state.cpp
+  integrator.cpp
+  time_step.cpp
+)
+target_link_libraries(abrade_mechanics PUBLIC abrade_core)

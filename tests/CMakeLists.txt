@@ -20,6 +20,7 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(cli)
+add_subdirectory(verification)
 add_subdirectory(validation)
 if(ABRADE_BUILD_BENCH)
   add_subdirectory(bench)

@@ -1,0 +1,38 @@
+#pragma once
+// Mechanical state of the elements, structure of arrays. Owned by mechanics, so a
+// scene without mechanics allocates none of it.
+#include "core/element_store.hpp"
+#include "core/types.hpp"
+
+#include <Eigen/Geometry>
+
+#include <vector>
+
+namespace abrade::mechanics {
+
+using Quat = Eigen::Quaterniond;
+
+/// Bits of ElementState::fixed: a set bit holds that degree of freedom.
+enum FixedDof : unsigned char { FixX = 1, FixY = 2, FixZ = 4, FixRotation = 8 };
+
+struct ElementState {
+    std::vector<Vec3> x;      ///< m, centre
+    std::vector<Vec3> v;      ///< m/s
+    std::vector<Quat> q;      ///< orientation, unit quaternion (body to world)
+    std::vector<Vec3> w;      ///< rad/s, angular velocity in the world frame
+    std::vector<Vec3> f;      ///< N, force of the current step
+    std::vector<Vec3> torque; ///< N m
+    std::vector<double> mass;    ///< kg (with mass scaling, when asked)
+    std::vector<double> inertia; ///< kg m^2, 2/5 m R^2
+    std::vector<unsigned char> fixed;
+
+    Index size() const { return static_cast<Index>(x.size()); }
+    /// At rest at the body's positions, identity orientations, masses from density.
+    static ElementState at_rest(const core::ElementStore& e, double density);
+    double kinetic_energy() const;
+    Vec3 linear_momentum() const;
+    /// About the origin: sum m x x v + I w.
+    Vec3 angular_momentum() const;
+};
+
+} // namespace abrade::mechanics

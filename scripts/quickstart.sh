@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# First README command: install what is missing, build, run the main job.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/deps.sh
+bash scripts/build.sh
+case_file=${1:-cases/paper/half_sphere_body.toml}
+./build/coupling/abrade run "$case_file" -o runs/main
+echo "results of $case_file are in $(pwd)/runs/main (summary.json, vtk/elements.pvd, vtk/beams.pvd)"

@@ -1,0 +1,166 @@
+// One cohesive beam against Euler-Bernoulli closed forms: tension, a cantilever
+// under a tip force and under a tip moment, torsion, and objectivity.
+#include "mechanics/cohesive_beams.hpp"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+using namespace abrade;
+using namespace abrade::mechanics;
+
+namespace {
+
+constexpr double kR = 3e-6, kE = 4015e9, kNu = 0.3, kRatio = 0.445;
+
+struct Pair {
+    core::ElementStore elements;
+    core::BeamStore store;
+    ElementState s;
+    Pair() {
+        elements.radius = {kR, kR};
+        elements.position = {Vec3::Zero(), Vec3(2 * kR, 0, 0)};
+        store.i = {0};
+        store.j = {1};
+        store.length0 = {2 * kR};
+        s = ElementState::at_rest(elements, 1e13);
+    }
+    double length() const { return 2 * kR; }
+    double rb() const { return kRatio * kR; }
+    double area() const { return kPi * rb() * rb(); }
+    double inertia() const { return 0.25 * kPi * std::pow(rb(), 4); }
+    double shear_modulus() const { return kE / (2 * (1 + kNu)); }
+    // Force and moment on element 1 for its displacement u and rotation vector theta.
+    std::pair<Vec3, Vec3> load_on_end(const Vec3& u, const Vec3& theta) {
+        CohesiveBeams beams(store, elements, {kRatio, kE, kNu});
+        s.x[1] = elements.position[1] + u;
+        const double a = theta.norm();
+        s.q[1] = a > 0 ? Quat(Eigen::AngleAxisd(a, theta / a)) : Quat::Identity();
+        for (auto& f : s.f) f.setZero();
+        for (auto& t : s.torque) t.setZero();
+        beams.add_forces(s);
+        return {s.f[1], s.torque[1]};
+    }
+    // Static equilibrium of element 1 (element 0 clamped) under an external load, by
+    // Newton's method with a finite-difference Jacobian.
+    std::pair<Vec3, Vec3> solve(const Vec3& force, const Vec3& moment) {
+        Eigen::Matrix<double, 6, 1> x = Eigen::Matrix<double, 6, 1>::Zero();
+        const double scale_u = 1e-14, scale_t = 1e-9;
+        auto residual = [&](const Eigen::Matrix<double, 6, 1>& y) {
+            const auto [f, m] = load_on_end(y.head<3>(), y.tail<3>());
+            Eigen::Matrix<double, 6, 1> r;
+            r << f + force, (m + moment) / length();
+            return r;
+        };
+        for (int it = 0; it < 30; ++it) {
+            const auto r0 = residual(x);
+            Eigen::Matrix<double, 6, 6> jac;
+            for (int c = 0; c < 6; ++c) {
+                Eigen::Matrix<double, 6, 1> y = x;
+                const double h = c < 3 ? scale_u : scale_t;
+                y[c] += h;
+                jac.col(c) = (residual(y) - r0) / h;
+            }
+            const Eigen::Matrix<double, 6, 1> dx = jac.fullPivLu().solve(-r0);
+            x += dx;
+            if (dx.head<3>().norm() < 1e-22 && dx.tail<3>().norm() < 1e-16) break;
+        }
+        return {x.head<3>(), x.tail<3>()};
+    }
+};
+
+void expect_rel(double got, double want, double rel) {
+    EXPECT_NEAR(got, want, rel * std::abs(want)) << "got " << got << " want " << want;
+}
+
+} // namespace
+
+TEST(BeamClosedForm, Tension) {
+    Pair p;
+    const double strain = 1e-5;
+    const auto [f, m] = p.load_on_end(Vec3(strain * p.length(), 0, 0), Vec3::Zero());
+    expect_rel(f.x(), -kE * p.area() * strain, 1e-9);
+    EXPECT_NEAR(f.tail<2>().norm(), 0.0, 1e-12 * std::abs(f.x()));
+    EXPECT_NEAR(m.norm(), 0.0, 1e-20);
+    // and the displacement under a known axial load
+    const double load = 1e-3;
+    const auto [u, t] = p.solve(Vec3(load, 0, 0), Vec3::Zero());
+    expect_rel(u.x(), load * p.length() / (kE * p.area()), 1e-6);
+}
+
+TEST(BeamClosedForm, CantileverTipForce) {
+    Pair p;
+    const double load = 1e-6; // N: deflection/length ~ 1e-6, small deflection
+    const double ei = kE * p.inertia(), l = p.length();
+    const auto [u, t] = p.solve(Vec3(0, load, 0), Vec3::Zero());
+    expect_rel(u.y(), load * l * l * l / (3 * ei), 1e-6);
+    expect_rel(t.z(), load * l * l / (2 * ei), 1e-6);
+    // forces and moments at the closed-form displacement
+    const auto [f, m] =
+        p.load_on_end(Vec3(0, load * l * l * l / (3 * ei), 0), Vec3(0, 0, load * l * l / (2 * ei)));
+    expect_rel(f.y(), -load, 1e-6);
+    EXPECT_NEAR(m.norm(), 0.0, 1e-6 * load * l);
+}
+
+TEST(BeamClosedForm, CantileverTipMoment) {
+    Pair p;
+    const double moment = 1e-12; // N m: end rotation ~ 6e-7
+    const double ei = kE * p.inertia(), l = p.length();
+    const auto [u, t] = p.solve(Vec3::Zero(), Vec3(0, 0, moment));
+    expect_rel(u.y(), moment * l * l / (2 * ei), 1e-6);
+    expect_rel(t.z(), moment * l / ei, 1e-6);
+    EXPECT_NEAR(u.x(), 0.0, 1e-6 * std::abs(u.y()));
+}
+
+TEST(BeamClosedForm, Torsion) {
+    Pair p;
+    const double torque = 1e-12;
+    const double gj = p.shear_modulus() * 2 * p.inertia(), l = p.length();
+    const auto [u, t] = p.solve(Vec3::Zero(), Vec3(torque, 0, 0));
+    expect_rel(t.x(), torque * l / gj, 1e-6);
+    EXPECT_NEAR(t.tail<2>().norm(), 0.0, 1e-6 * std::abs(t.x()));
+    const auto [f, m] = p.load_on_end(Vec3::Zero(), Vec3(torque * l / gj, 0, 0));
+    expect_rel(m.x(), -torque, 1e-6);
+}
+
+TEST(BeamClosedForm, VonMisesStress) {
+    Pair p;
+    CohesiveBeams beams(p.store, p.elements, {kRatio, kE, kNu});
+    const double strain = 2e-4;
+    p.s.x[1] = Vec3((1 + strain) * p.length(), 0, 0);
+    beams.add_forces(p.s);
+    expect_rel(beams.normal_stress()[0], kE * strain, 1e-9);
+    expect_rel(beams.von_mises()[0], kE * strain, 1e-9);
+    beams.set_strength(0, 0.5 * kE * strain);
+    EXPECT_EQ(beams.apply_failure(1e-6), 1);
+    EXPECT_EQ(beams.broken()[0], 1);
+    EXPECT_DOUBLE_EQ(beams.break_time()[0], 1e-6);
+    EXPECT_EQ(beams.apply_failure(2e-6), 0); // stays broken, counted once
+}
+
+TEST(BeamClosedForm, ObjectiveUnderLargeRigidRotation) {
+    Pair p;
+    const Vec3 u(1e-10, 2e-10, -1e-10), theta(1e-5, -2e-5, 3e-5);
+    const auto [f0, m0] = p.load_on_end(u, theta);
+    // The same deformed pair, turned by 90 degrees about an oblique axis.
+    const Quat r(Eigen::AngleAxisd(kPi / 2, Vec3(1, 1, 0).normalized()));
+    CohesiveBeams beams(p.store, p.elements, {kRatio, kE, kNu});
+    ElementState s = p.s;
+    s.x[0] = r * Vec3::Zero();
+    s.x[1] = r * (p.elements.position[1] + u);
+    s.q[0] = r;
+    s.q[1] = r * Quat(Eigen::AngleAxisd(theta.norm(), theta.normalized()));
+    for (auto& f : s.f) f.setZero();
+    for (auto& t : s.torque) t.setZero();
+    beams.add_forces(s);
+    EXPECT_LT((s.f[1] - r * f0).norm(), 1e-9 * f0.norm());
+    EXPECT_LT((s.torque[1] - r * m0).norm(), 1e-9 * m0.norm());
+    // A rigid rotation alone gives no force at all.
+    ElementState rigid = p.s;
+    rigid.x[1] = r * p.elements.position[1];
+    rigid.q = {r, r};
+    for (auto& f : rigid.f) f.setZero();
+    for (auto& t : rigid.torque) t.setZero();
+    beams.add_forces(rigid);
+    EXPECT_LT(rigid.f[1].norm(), 1e-9 * f0.norm());
+    EXPECT_LT(rigid.torque[1].norm(), 1e-9 * m0.norm());
+}
