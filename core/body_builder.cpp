@@ -12,8 +12,9 @@ PackingParams packing_params(const CaseFile& c) {
     const double diameter = c.real("body.diameter");
     s.radius = 0.5 * diameter;
     auto forbid = [&](const char* key, const char* why) {
-        if (c.has(key)) c.fail(key, std::string("not used by shape '") + c.string("body.shape") +
-                                        "' (" + why + ")");
+        if (c.has(key))
+            c.fail(key,
+                   std::string("not used by shape '") + c.string("body.shape") + "' (" + why + ")");
     };
     switch (s.kind) {
     case ShapeKind::Cap: {
@@ -29,8 +30,8 @@ PackingParams packing_params(const CaseFile& c) {
         } else {
             const double rt = c.real("body.top_radius");
             if (rt >= s.radius)
-                c.fail("body.top_radius", "expected less than the sphere radius " +
-                                              std::to_string(s.radius) + " m");
+                c.fail("body.top_radius",
+                       "expected less than the sphere radius " + std::to_string(s.radius) + " m");
             s.height = s.radius - std::sqrt(s.radius * s.radius - rt * rt);
         }
         break;
@@ -66,12 +67,13 @@ PackingParams packing_params(const CaseFile& c) {
         const Vec3 extent = s.bbox_max() - s.bbox_min();
         if (2 * r_max >= extent.minCoeff())
             c.fail("body.element_radius", "elements larger than the body: the body's smallest "
-                                          "extent is " + std::to_string(extent.minCoeff()) + " m");
+                                          "extent is " +
+                                              std::to_string(extent.minCoeff()) + " m");
         const Index n = count_for_mean_radius(s, p.radius_mean, p.dispersion, p.packing_fraction);
         if (n < 2) c.fail("body.element_radius", "the body would hold fewer than two elements");
         if (n > 50000000)
-            c.fail("body.element_radius", "the body would hold " + std::to_string(n) +
-                                              " elements, more than 5e7");
+            c.fail("body.element_radius",
+                   "the body would hold " + std::to_string(n) + " elements, more than 5e7");
     } else {
         p.target_count = static_cast<Index>(c.integer("body.element_count"));
         const double r = mean_radius_for_count(s, p.target_count, p.dispersion, p.packing_fraction);

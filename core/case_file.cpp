@@ -32,7 +32,7 @@ double unit_factor(const std::string& si, const std::string& given) {
 
 std::string units_for(const std::string& si) {
     static const std::map<std::string, std::string> names = {
-        {"m", "m, mm, um, nm"}, {"s", "s, ms, us, ns"}, {"Pa", "Pa, kPa, MPa, GPa"},
+        {"m", "m, mm, um, nm"}, {"s", "s, ms, us, ns"},  {"Pa", "Pa, kPa, MPa, GPa"},
         {"N", "N, mN"},         {"W/m2", "W/m2, W/mm2"}, {"kg", "kg, g"}};
     const auto it = names.find(si);
     return it == names.end() ? "" : it->second;
@@ -44,7 +44,9 @@ std::string type_name(const TomlValue& v) {
     return os.str();
 }
 
-int line_of(const TomlValue& v) { return static_cast<int>(v.location().line()); }
+int line_of(const TomlValue& v) {
+    return static_cast<int>(v.location().line());
+}
 
 std::string valid_keys_of(const std::string& table) {
     std::string out;
@@ -86,9 +88,10 @@ struct Converter {
                 if (f > 0) return x * f;
             }
             const std::string units = units_for(spec.unit);
-            fail(line_of(v), "expected a number in " + spec.unit +
-                                 (units.empty() ? "" : " (or a string with a unit: " + units + ")") +
-                                 ", got \"" + s + "\"");
+            fail(line_of(v),
+                 "expected a number in " + spec.unit +
+                     (units.empty() ? "" : " (or a string with a unit: " + units + ")") +
+                     ", got \"" + s + "\"");
         }
         fail(line_of(v), "expected a number (" + spec.unit + "), got a " + type_name(v));
     }
@@ -110,7 +113,8 @@ struct Converter {
         for (const auto& c : spec.choices)
             if (c == s) return;
         std::string list;
-        for (const auto& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
+        for (const auto& c : spec.choices)
+            list += (list.empty() ? "" : ", ") + c;
         fail(line, "unknown value \"" + s + "\"; expected one of: " + list);
     }
     CaseFile::Value convert(const TomlValue& v) const {
@@ -123,8 +127,7 @@ struct Converter {
             break;
         }
         case KeyType::Integer: {
-            if (!v.is_integer())
-                fail(out.line, "expected an integer, got a " + type_name(v));
+            if (!v.is_integer()) fail(out.line, "expected an integer, got a " + type_name(v));
             const double x = static_cast<double>(v.as_integer());
             check_range(x, out.line);
             out.reals = {x};
@@ -225,10 +228,10 @@ CaseFile CaseFile::from_string(const std::string& text, const std::string& name,
         };
         key = trim(key);
         val = trim(val);
-        const bool literal = !val.empty() && (val.front() == '"' || val.front() == '[' ||
-                                              val == "true" || val == "false" ||
-                                              val.find_first_not_of("0123456789+-.eE_") ==
-                                                  std::string::npos);
+        const bool literal =
+            !val.empty() &&
+            (val.front() == '"' || val.front() == '[' || val == "true" || val == "false" ||
+             val.find_first_not_of("0123456789+-.eE_") == std::string::npos);
         const auto dot = key.rfind('.');
         if (dot == std::string::npos)
             throw InputError("--set", 0, "expected a dotted key like body.seed, got '" + key + "'");
@@ -239,7 +242,8 @@ CaseFile CaseFile::from_string(const std::string& text, const std::string& name,
     return c;
 }
 
-CaseFile CaseFile::load(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+CaseFile CaseFile::load(const std::filesystem::path& file,
+                        const std::vector<std::string>& overrides) {
     std::ifstream in(file);
     if (!in) throw InputError(file.string(), 0, "cannot open the case file");
     std::ostringstream text;
@@ -304,8 +308,10 @@ std::map<std::string, std::string> CaseFile::given() const {
         std::ostringstream os;
         os.precision(10);
         if (v.type == KeyType::Boolean) os << (v.flag ? "true" : "false");
-        for (size_t k = 0; k < v.reals.size(); ++k) os << (k ? ", " : "") << v.reals[k];
-        for (size_t k = 0; k < v.strings.size(); ++k) os << (k ? ", " : "") << v.strings[k];
+        for (size_t k = 0; k < v.reals.size(); ++k)
+            os << (k ? ", " : "") << v.reals[k];
+        for (size_t k = 0; k < v.strings.size(); ++k)
+            os << (k ? ", " : "") << v.strings[k];
         out[path] = os.str();
     }
     return out;

@@ -57,8 +57,8 @@ std::vector<KeySpec> make_keys() {
                            "Radii are uniform within +-dispersion of the mean (relative).");
     range(dispersion, 0, 1);
     dispersion.max_exclusive = true;
-    range(add("body.seed", T::Integer, "-", "1", "Seed of the packing; same seed, same body."),
-          0, 9e18);
+    range(add("body.seed", T::Integer, "-", "1", "Seed of the packing; same seed, same body."), 0,
+          9e18);
     range(add("body.packing_fraction", T::Real, "-", "0.64",
               "Nominal packing fraction the radii are drawn for (dense random packing)."),
           0.3, 0.74);
@@ -88,7 +88,8 @@ std::vector<KeySpec> make_keys() {
     // [output]
     add("output.vtk", T::Boolean, "-", "true", "Write vtk/elements.pvd and vtk/beams.pvd.");
 
-    std::sort(k.begin(), k.end(), [](const KeySpec& a, const KeySpec& b) { return a.path < b.path; });
+    std::sort(k.begin(), k.end(),
+              [](const KeySpec& a, const KeySpec& b) { return a.path < b.path; });
     return k;
 }
 } // namespace
@@ -100,8 +101,9 @@ const std::vector<KeySpec>& case_keys() {
 
 const KeySpec* find_key(const std::string& path) {
     const auto& keys = case_keys();
-    const auto it = std::lower_bound(keys.begin(), keys.end(), path,
-                                     [](const KeySpec& k, const std::string& p) { return k.path < p; });
+    const auto it =
+        std::lower_bound(keys.begin(), keys.end(), path,
+                         [](const KeySpec& k, const std::string& p) { return k.path < p; });
     return it != keys.end() && it->path == path ? &*it : nullptr;
 }
 
@@ -127,7 +129,8 @@ namespace {
 std::string range_text(const KeySpec& k) {
     if (!k.choices.empty()) {
         std::string s = "one of";
-        for (const auto& c : k.choices) s += " " + c;
+        for (const auto& c : k.choices)
+            s += " " + c;
         return s;
     }
     if (k.type == KeyType::Boolean || k.type == KeyType::String) return "";

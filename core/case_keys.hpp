@@ -10,12 +10,12 @@ namespace abrade::core {
 enum class KeyType { Real, Integer, Boolean, String, RealList, StringList };
 
 struct KeySpec {
-    std::string path;          ///< dotted, e.g. "body.dispersion"
+    std::string path; ///< dotted, e.g. "body.dispersion"
     KeyType type;
     std::string unit;          ///< SI unit of the value ("-" for none); "degC" for temperatures
     std::string default_value; ///< as TOML text; empty when there is no default
     std::string doc;
-    double min = -1e308;       ///< allowed range (numbers and list items)
+    double min = -1e308; ///< allowed range (numbers and list items)
     double max = 1e308;
     bool min_exclusive = false;
     bool max_exclusive = false;

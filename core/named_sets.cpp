@@ -19,13 +19,15 @@ const std::vector<Index>& NamedSets::get(const std::string& name) const {
 
 std::vector<std::string> NamedSets::names() const {
     std::vector<std::string> out;
-    for (const auto& [name, members] : sets_) out.push_back(name);
+    for (const auto& [name, members] : sets_)
+        out.push_back(name);
     return out;
 }
 
 std::vector<unsigned char> NamedSets::flags(const std::string& name, Index n) const {
     std::vector<unsigned char> out(static_cast<size_t>(n), 0);
-    for (const Index i : get(name)) out[static_cast<size_t>(i)] = 1;
+    for (const Index i : get(name))
+        out[static_cast<size_t>(i)] = 1;
     return out;
 }
 

@@ -37,17 +37,20 @@ void NeighbourGrid::build(std::span<const Vec3> points, double cell_size) {
         cell[i] = cell_of(points[i]);
         ++start_[static_cast<size_t>(cell[i]) + 1];
     }
-    for (long c = 0; c < n_cells; ++c) start_[c + 1] += start_[c];
+    for (long c = 0; c < n_cells; ++c)
+        start_[c + 1] += start_[c];
     order_.resize(points.size());
     std::vector<Index> fill(start_.begin(), start_.end() - 1);
-    for (size_t i = 0; i < points.size(); ++i) order_[fill[cell[i]]++] = static_cast<Index>(i);
+    for (size_t i = 0; i < points.size(); ++i)
+        order_[fill[cell[i]]++] = static_cast<Index>(i);
 }
 
 NeighbourList build_neighbour_list(std::span<const Vec3> positions, std::span<const double> radii,
                                    double skin) {
     const auto n = static_cast<Index>(positions.size());
     double r_max = 0.0;
-    for (const double r : radii) r_max = std::max(r_max, r);
+    for (const double r : radii)
+        r_max = std::max(r_max, r);
     NeighbourGrid grid;
     grid.build(positions, 2.0 * r_max + skin);
 
@@ -67,7 +70,8 @@ NeighbourList build_neighbour_list(std::span<const Vec3> positions, std::span<co
         visit(i, [&](Index) { ++count; });
         list.offset[i + 1] = count;
     }
-    for (Index i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
+    for (Index i = 0; i < n; ++i)
+        list.offset[i + 1] += list.offset[i];
     list.index.resize(static_cast<size_t>(list.offset[n]));
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {

@@ -23,8 +23,8 @@ class NeighbourGrid {
     Vec3 origin_ = Vec3::Zero();
     double inv_cell_ = 1.0;
     Eigen::Vector3i dims_ = Eigen::Vector3i::Ones();
-    std::vector<Index> start_;  ///< first slot of each cell in order_, size cells + 1
-    std::vector<Index> order_;  ///< point indices sorted by cell
+    std::vector<Index> start_; ///< first slot of each cell in order_, size cells + 1
+    std::vector<Index> order_; ///< point indices sorted by cell
 };
 
 /// Full neighbour list in compressed rows: pairs with centre distance below
@@ -52,7 +52,8 @@ template <class F> void NeighbourGrid::for_each_near(const Vec3& p, F&& f) const
                 const int x = c.x() + dx;
                 if (x < 0 || x >= dims_.x()) continue;
                 const long cell = (static_cast<long>(z) * dims_.y() + y) * dims_.x() + x;
-                for (Index s = start_[cell]; s < start_[cell + 1]; ++s) f(order_[s]);
+                for (Index s = start_[cell]; s < start_[cell + 1]; ++s)
+                    f(order_[s]);
             }
         }
     }

@@ -18,8 +18,7 @@ double mean_radius_for_count(const Shape& shape, Index n, double dispersion, dou
     return std::cbrt(fraction * shape.volume() / (4.0 / 3.0 * kPi * n * mean_cube));
 }
 
-Index count_for_mean_radius(const Shape& shape, double radius, double dispersion,
-                            double fraction) {
+Index count_for_mean_radius(const Shape& shape, double radius, double dispersion, double fraction) {
     const double mean_cube = 1.0 + dispersion * dispersion;
     const double v = 4.0 / 3.0 * kPi * radius * radius * radius * mean_cube;
     return static_cast<Index>(std::llround(fraction * shape.volume() / v));
@@ -113,7 +112,8 @@ struct Relaxer {
                 n_positive = 0;
                 dt *= 0.5;
                 alpha = 0.1;
-                for (Vec3& vi : v) vi.setZero();
+                for (Vec3& vi : v)
+                    vi.setZero();
                 vv = 0.0;
             }
             const double mix = ff > 0 ? alpha * std::sqrt(vv / ff) : 0.0;
@@ -139,9 +139,10 @@ Body pack(const PackingParams& p, const ProgressFn& progress) {
     const auto t0 = std::chrono::steady_clock::now();
     if (p.dispersion < 0 || p.dispersion >= 1)
         throw std::invalid_argument("dispersion must be in [0, 1)");
-    const double r_mean = p.target_count > 0 ? mean_radius_for_count(p.shape, p.target_count,
-                                                                      p.dispersion, p.packing_fraction)
-                                             : p.radius_mean;
+    const double r_mean =
+        p.target_count > 0
+            ? mean_radius_for_count(p.shape, p.target_count, p.dispersion, p.packing_fraction)
+            : p.radius_mean;
     const Index n = p.target_count > 0
                         ? p.target_count
                         : count_for_mean_radius(p.shape, r_mean, p.dispersion, p.packing_fraction);
@@ -149,15 +150,18 @@ Body pack(const PackingParams& p, const ProgressFn& progress) {
 
     Rng rng(p.seed);
     std::vector<double> r(static_cast<size_t>(n));
-    for (double& ri : r) ri = 1.0 + p.dispersion * rng.uniform(-1.0, 1.0);
+    for (double& ri : r)
+        ri = 1.0 + p.dispersion * rng.uniform(-1.0, 1.0);
     if (p.target_count > 0) {
         // Scale the drawn radii so the nominal fraction is met exactly.
         double sum_cube = 0.0;
-        for (const double ri : r) sum_cube += ri * ri * ri;
-        const double want = p.packing_fraction * p.shape.volume() / (4.0 / 3.0 * kPi) /
-                            (r_mean * r_mean * r_mean);
+        for (const double ri : r)
+            sum_cube += ri * ri * ri;
+        const double want =
+            p.packing_fraction * p.shape.volume() / (4.0 / 3.0 * kPi) / (r_mean * r_mean * r_mean);
         const double s = std::cbrt(want / sum_cube);
-        for (double& ri : r) ri *= s;
+        for (double& ri : r)
+            ri *= s;
     }
 
     // Work in units of the mean radius.
@@ -185,11 +189,11 @@ Body pack(const PackingParams& p, const ProgressFn& progress) {
     NeighbourGrid grid;
     grid.build(x, 2.0);
     std::vector<std::uint64_t> key(static_cast<size_t>(n));
-    for (Index i = 0; i < n; ++i) key[i] = morton(grid.cell_coords(x[i]));
+    for (Index i = 0; i < n; ++i)
+        key[i] = morton(grid.cell_coords(x[i]));
     std::vector<Index> order(static_cast<size_t>(n));
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](Index a, Index b) { return key[a] < key[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return key[a] < key[b]; });
 
     Body body;
     body.shape = p.shape;
@@ -213,7 +217,8 @@ void bond_touching_pairs(Body& body, double bond_gap) {
     const auto& rad = body.elements.radius;
     const Index n = body.elements.size();
     double r_max = 0.0;
-    for (Index i = 0; i < n; ++i) r_max = std::max(r_max, rad[i]);
+    for (Index i = 0; i < n; ++i)
+        r_max = std::max(r_max, rad[i]);
     const NeighbourList list = build_neighbour_list(pos, rad, bond_gap * r_max);
     BeamStore beams;
     for (Index i = 0; i < n; ++i) {
@@ -265,13 +270,14 @@ std::uint64_t fingerprint(const PackingParams& p) {
     std::uint64_t h = 1469598103934665603ULL;
     auto mix = [&h](const void* data, size_t len) {
         const auto* b = static_cast<const unsigned char*>(data);
-        for (size_t k = 0; k < len; ++k) h = (h ^ b[k]) * 1099511628211ULL;
+        for (size_t k = 0; k < len; ++k)
+            h = (h ^ b[k]) * 1099511628211ULL;
     };
     const int kind = static_cast<int>(p.shape.kind);
     mix(&kind, sizeof kind);
-    for (const double v : {p.shape.radius, p.shape.height, p.shape.size.x(), p.shape.size.y(),
-                           p.shape.size.z(), p.radius_mean, p.dispersion, p.packing_fraction,
-                           p.bond_gap, p.force_tolerance})
+    for (const double v :
+         {p.shape.radius, p.shape.height, p.shape.size.x(), p.shape.size.y(), p.shape.size.z(),
+          p.radius_mean, p.dispersion, p.packing_fraction, p.bond_gap, p.force_tolerance})
         mix(&v, sizeof v);
     mix(&p.target_count, sizeof p.target_count);
     mix(&p.seed, sizeof p.seed);

@@ -22,9 +22,10 @@ struct PackingParams {
     double dispersion = 0.25; ///< half width of the uniform radius spread, relative
     std::uint64_t seed = 1;
     double packing_fraction = 0.64; ///< nominal fraction the radii are drawn for
-    double bond_gap = 0.02;         ///< pairs closer than this gap (relative to mean pair radius) bond
+    double bond_gap = 0.02; ///< pairs closer than this gap (relative to mean pair radius) bond
     int max_iterations = 30000;
-    double force_tolerance = 1e-4; ///< relative to k R_mean
+    double force_tolerance = 1e-3; ///< relative to k R_mean; beams start stress-free, so this only
+                                   ///< sets how settled the packing is
 };
 
 using ProgressFn = std::function<void(double fraction_done, const std::string& what)>;

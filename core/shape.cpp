@@ -1,9 +1,9 @@
 #include "core/shape.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
-#include <array>
 
 namespace abrade::core {
 
@@ -22,7 +22,8 @@ struct Parts {
     std::array<Term, 6> t;
     int n = 0;
     Parts(std::initializer_list<Term> list) {
-        for (const Term& x : list) t[static_cast<size_t>(n++)] = x;
+        for (const Term& x : list)
+            t[static_cast<size_t>(n++)] = x;
     }
     const Term* begin() const { return t.data(); }
     const Term* end() const { return t.data() + n; }
@@ -39,8 +40,8 @@ Parts parts(const Shape& s, const Vec3& p) {
         return {sphere_term(p, Vec3(0, 0, s.radius), s.radius), {p.z() - s.height, Vec3(0, 0, 1)}};
     case ShapeKind::Box: {
         const Vec3 h = 0.5 * s.size;
-        return {{p.x() - h.x(), Vec3(1, 0, 0)},  {-h.x() - p.x(), Vec3(-1, 0, 0)},
-                {p.y() - h.y(), Vec3(0, 1, 0)},  {-h.y() - p.y(), Vec3(0, -1, 0)},
+        return {{p.x() - h.x(), Vec3(1, 0, 0)},      {-h.x() - p.x(), Vec3(-1, 0, 0)},
+                {p.y() - h.y(), Vec3(0, 1, 0)},      {-h.y() - p.y(), Vec3(0, -1, 0)},
                 {p.z() - s.size.z(), Vec3(0, 0, 1)}, {-p.z(), Vec3(0, 0, -1)}};
     }
     case ShapeKind::Cylinder: {
@@ -58,8 +59,12 @@ Term binding(const Shape& s, const Vec3& p) {
 }
 } // namespace
 
-double Shape::signed_distance(const Vec3& p) const { return binding(*this, p).d; }
-Vec3 Shape::outward_normal(const Vec3& p) const { return binding(*this, p).n; }
+double Shape::signed_distance(const Vec3& p) const {
+    return binding(*this, p).d;
+}
+Vec3 Shape::outward_normal(const Vec3& p) const {
+    return binding(*this, p).n;
+}
 
 Vec3 Shape::wall_push(const Vec3& p, double r) const {
     Vec3 f = Vec3::Zero();

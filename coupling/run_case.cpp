@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <fstream>
 #include <fcntl.h>
+#include <fstream>
 #include <unistd.h>
 
 namespace abrade::coupling {
@@ -27,10 +27,12 @@ void check_writable(const fs::path& dir) {
     fs::path p = fs::absolute(dir);
     if (fs::exists(p) && !fs::is_directory(p))
         throw InputError(dir.string(), 0, "output path exists and is not a directory");
-    while (!fs::exists(p) && p.has_parent_path() && p != p.parent_path()) p = p.parent_path();
+    while (!fs::exists(p) && p.has_parent_path() && p != p.parent_path())
+        p = p.parent_path();
     // Permission bits do not bind root, so probe with a file that is removed at once.
     const fs::path probe = p / (".abrade_write_probe_" + std::to_string(getpid()));
-    const int fd = fs::is_directory(p) ? open(probe.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0600) : -1;
+    const int fd =
+        fs::is_directory(p) ? open(probe.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0600) : -1;
     if (fd < 0)
         throw InputError(dir.string(), 0,
                          "output directory cannot be written (" + p.string() +
@@ -72,7 +74,9 @@ void write_json_atomically(const nlohmann::json& j, const fs::path& file) {
 
 } // namespace
 
-void check_case(const RunOptions& options) { (void)prepare(options); }
+void check_case(const RunOptions& options) {
+    (void)prepare(options);
+}
 
 fs::path run_case(const RunOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -127,7 +131,8 @@ fs::path run_case(const RunOptions& options) {
     s["packing_residual_force"] = r.residual_force;
     s["packing_wall_s"] = r.wall_s;
     nlohmann::json sets;
-    for (const auto& name : body.sets.names()) sets[name] = body.sets.get(name).size();
+    for (const auto& name : body.sets.names())
+        sets[name] = body.sets.get(name).size();
     s["sets"] = sets;
     s["effects"] = nlohmann::json::array();
     s["steps"] = 0;

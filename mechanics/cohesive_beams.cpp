@@ -38,7 +38,8 @@ CohesiveBeams::CohesiveBeams(const core::BeamStore& beams, const core::ElementSt
         ++inc_offset_[i_[k] + 1];
         ++inc_offset_[j_[k] + 1];
     }
-    for (Index e = 0; e < n; ++e) inc_offset_[e + 1] += inc_offset_[e];
+    for (Index e = 0; e < n; ++e)
+        inc_offset_[e + 1] += inc_offset_[e];
     inc_.resize(2 * nb);
     std::vector<Index> fill(inc_offset_.begin(), inc_offset_.end() - 1);
     for (size_t k = 0; k < nb; ++k) {
@@ -129,8 +130,12 @@ CohesiveBeams::Stiffness CohesiveBeams::stiffness(Index k) const {
     const double r = rb_[k], r2 = r * r, l = l0_[k];
     const double area = kPi * r2, inertia = 0.25 * kPi * r2 * r2;
     const double e = e_[k], g = e / (2.0 * (1.0 + nu_[k]));
-    return {e * area / l,        12.0 * e * inertia / (l * l * l), 6.0 * e * inertia / (l * l),
-            4.0 * e * inertia / l, 2.0 * e * inertia / l,          g * 2.0 * inertia / l};
+    return {e * area / l,
+            12.0 * e * inertia / (l * l * l),
+            6.0 * e * inertia / (l * l),
+            4.0 * e * inertia / l,
+            2.0 * e * inertia / l,
+            g * 2.0 * inertia / l};
 }
 
 } // namespace abrade::mechanics

@@ -30,13 +30,15 @@ double ElementState::kinetic_energy() const {
 
 Vec3 ElementState::linear_momentum() const {
     Vec3 p = Vec3::Zero();
-    for (Index i = 0; i < size(); ++i) p += mass[i] * v[i];
+    for (Index i = 0; i < size(); ++i)
+        p += mass[i] * v[i];
     return p;
 }
 
 Vec3 ElementState::angular_momentum() const {
     Vec3 l = Vec3::Zero();
-    for (Index i = 0; i < size(); ++i) l += mass[i] * x[i].cross(v[i]) + inertia[i] * w[i];
+    for (Index i = 0; i < size(); ++i)
+        l += mass[i] * x[i].cross(v[i]) + inertia[i] * w[i];
     return l;
 }
 

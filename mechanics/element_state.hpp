@@ -16,12 +16,12 @@ using Quat = Eigen::Quaterniond;
 enum FixedDof : unsigned char { FixX = 1, FixY = 2, FixZ = 4, FixRotation = 8 };
 
 struct ElementState {
-    std::vector<Vec3> x;      ///< m, centre
-    std::vector<Vec3> v;      ///< m/s
-    std::vector<Quat> q;      ///< orientation, unit quaternion (body to world)
-    std::vector<Vec3> w;      ///< rad/s, angular velocity in the world frame
-    std::vector<Vec3> f;      ///< N, force of the current step
-    std::vector<Vec3> torque; ///< N m
+    std::vector<Vec3> x;         ///< m, centre
+    std::vector<Vec3> v;         ///< m/s
+    std::vector<Quat> q;         ///< orientation, unit quaternion (body to world)
+    std::vector<Vec3> w;         ///< rad/s, angular velocity in the world frame
+    std::vector<Vec3> f;         ///< N, force of the current step
+    std::vector<Vec3> torque;    ///< N m
     std::vector<double> mass;    ///< kg (with mass scaling, when asked)
     std::vector<double> inertia; ///< kg m^2, 2/5 m R^2
     std::vector<unsigned char> fixed;

@@ -44,7 +44,8 @@ void kick(ElementState& s, const IntegratorSettings& settings) {
     const double h = 0.5 * settings.dt;
     const Index n = s.size();
 #pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) half_kick(s, i, h, settings.local_damping);
+    for (Index i = 0; i < n; ++i)
+        half_kick(s, i, h, settings.local_damping);
 }
 
 } // namespace abrade::mechanics

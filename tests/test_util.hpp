@@ -20,7 +20,8 @@ inline CommandResult run_command(const std::string& command) {
     FILE* pipe = popen((command + " 2>&1").c_str(), "r");
     if (!pipe) return r;
     std::array<char, 4096> buf{};
-    while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+    while (fgets(buf.data(), buf.size(), pipe))
+        r.output += buf.data();
     const int status = pclose(pipe);
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
@@ -50,6 +51,8 @@ inline std::filesystem::path temp_dir(const std::string& name) {
     return dir;
 }
 
-inline std::filesystem::path source_dir() { return ABRADE_SOURCE_DIR; }
+inline std::filesystem::path source_dir() {
+    return ABRADE_SOURCE_DIR;
+}
 
 } // namespace abrade::test

@@ -12,7 +12,8 @@ void save_body(const core::Body& body, const std::filesystem::path& file) {
         const auto n = static_cast<hsize_t>(e.size());
         std::vector<double> pos(3 * n);
         for (hsize_t i = 0; i < n; ++i)
-            for (int a = 0; a < 3; ++a) pos[3 * i + a] = e.position[i][a];
+            for (int a = 0; a < 3; ++a)
+                pos[3 * i + a] = e.position[i][a];
         h5::write(f, "radius", e.radius, {n}, "m");
         h5::write(f, "position", pos, {n, 3}, "m");
         const auto nb = static_cast<hsize_t>(body.beams.size());

@@ -26,9 +26,9 @@ void write_any(hid_t parent, const std::string& name, const std::vector<T>& data
                const std::vector<hsize_t>& dims, hid_t type, const std::string& unit) {
     const H5Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
                          H5Sclose, "dataspace for " + name);
-    const H5Handle set(H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT,
-                                  H5P_DEFAULT),
-                       H5Dclose, "creating dataset " + name);
+    const H5Handle set(
+        H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+        H5Dclose, "creating dataset " + name);
     if (!data.empty() && H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
         throw std::runtime_error("HDF5: writing " + name + " failed");
     if (!unit.empty()) set_attr(set, "unit", unit);
@@ -66,24 +66,24 @@ std::vector<int> read_ints(hid_t parent, const std::string& name) {
 
 void set_attr(hid_t obj, const std::string& name, double value) {
     const H5Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-    const H5Handle a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT,
-                                H5P_DEFAULT),
-                     H5Aclose, "attribute " + name);
+    const H5Handle a(
+        H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+        "attribute " + name);
     H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
 }
 void set_attr_u64(hid_t obj, const std::string& name, unsigned long long value) {
     const H5Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-    const H5Handle a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_ULLONG, space, H5P_DEFAULT,
-                                H5P_DEFAULT),
-                     H5Aclose, "attribute " + name);
+    const H5Handle a(
+        H5Acreate2(obj, name.c_str(), H5T_NATIVE_ULLONG, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+        "attribute " + name);
     H5Awrite(a, H5T_NATIVE_ULLONG, &value);
 }
 void set_attr(hid_t obj, const std::string& name, const std::string& value) {
     const H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
     H5Tset_size(type, value.size() + 1);
     const H5Handle space(H5Screate(H5S_SCALAR), H5Sclose, "scalar space");
-    const H5Handle a(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
-                     H5Aclose, "attribute " + name);
+    const H5Handle a(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                     "attribute " + name);
     H5Awrite(a, type, value.c_str());
 }
 double get_attr(hid_t obj, const std::string& name) {

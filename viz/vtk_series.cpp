@@ -80,7 +80,8 @@ void VtkSeries::write(double time, const core::Body& body, const core::FieldRegi
         vtkNew<vtkPolyData> poly;
         poly->SetPoints(points);
         vtkNew<vtkCellArray> verts;
-        for (vtkIdType i = 0; i < n; ++i) verts->InsertNextCell(1, &i);
+        for (vtkIdType i = 0; i < n; ++i)
+            verts->InsertNextCell(1, &i);
         poly->SetVerts(verts);
         vtkNew<vtkDoubleArray> radius;
         radius->SetName("radius [m]");

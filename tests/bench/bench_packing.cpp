@@ -21,7 +21,11 @@ static void BM_PackHalfSphere(benchmark::State& state) {
     state.counters["element_iters_per_s"] = benchmark::Counter(
         static_cast<double>(b.elements.size()) * b.report.iterations, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PackHalfSphere)->Arg(5448)->Arg(41671)->Unit(benchmark::kSecond)->Iterations(1)
+BENCHMARK(BM_PackHalfSphere)
+    ->Arg(5448)
+    ->Arg(41671)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
     ->UseRealTime();
 
 BENCHMARK_MAIN();

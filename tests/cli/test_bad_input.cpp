@@ -53,9 +53,11 @@ TEST_P(BadCase, ExitTwoWithFileLineAndNothingWritten) {
         EXPECT_EQ(r.exit_code, 2) << r.output;
         const std::string where = file.string() + ":" + std::to_string(want.line) + ":";
         EXPECT_NE(r.output.find(where), std::string::npos)
-            << verb << ": expected '" << where << "' in:\n" << r.output;
+            << verb << ": expected '" << where << "' in:\n"
+            << r.output;
         EXPECT_NE(r.output.find(want.message), std::string::npos)
-            << verb << ": expected '" << want.message << "' in:\n" << r.output;
+            << verb << ": expected '" << want.message << "' in:\n"
+            << r.output;
     }
     EXPECT_FALSE(fs::exists(out)) << "bad input created the output directory";
 }
@@ -63,7 +65,9 @@ TEST_P(BadCase, ExitTwoWithFileLineAndNothingWritten) {
 INSTANTIATE_TEST_SUITE_P(AllBadCases, BadCase, ::testing::ValuesIn(bad_cases()),
                          [](const auto& param_info) { return param_info.param.stem().string(); });
 
-TEST(BadInput, AtLeastTwentyCases) { EXPECT_GE(bad_cases().size(), 20u); }
+TEST(BadInput, AtLeastTwentyCases) {
+    EXPECT_GE(bad_cases().size(), 20u);
+}
 
 TEST(BadInput, EarlierResultsStayUntouched) {
     const fs::path out = temp_dir("bad_keeps_results");

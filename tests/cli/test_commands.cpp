@@ -27,15 +27,17 @@ TEST(Commands, KeysDocumentInTheRepositoryIsCurrent) {
 }
 
 TEST(Commands, CheckGoodCase) {
-    const auto r = run_abrade("check " + (source_dir() / "cases/paper/half_sphere_body.toml").string());
+    const auto r =
+        run_abrade("check " + (source_dir() / "cases/paper/half_sphere_body.toml").string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
 TEST(Commands, SmallRunWritesTheContract) {
     const fs::path out = temp_dir("small_run");
     const fs::path c = out / "small.toml";
-    write_file(c, "[case]\nname = \"small\"\n[body]\nshape = \"box\"\nsize = [\"30 um\", \"30 um\", "
-                  "\"30 um\"]\nelement_radius = \"3 um\"\n[sets]\nzone_height = \"10 um\"\n");
+    write_file(c,
+               "[case]\nname = \"small\"\n[body]\nshape = \"box\"\nsize = [\"30 um\", \"30 um\", "
+               "\"30 um\"]\nelement_radius = \"3 um\"\n[sets]\nzone_height = \"10 um\"\n");
     const auto r = run_abrade("run " + c.string() + " -q -o " + (out / "res").string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto s = nlohmann::json::parse(read_file(out / "res/summary.json"));

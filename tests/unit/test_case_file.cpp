@@ -28,7 +28,8 @@ TEST(CaseFile, ReadsValuesAndDefaults) {
 }
 
 TEST(CaseFile, AcceptsUnitSuffixes) {
-    const auto c = CaseFile::from_string("[body]\ndiameter = \"300 um\"\nelement_radius = \"3 um\"\n");
+    const auto c =
+        CaseFile::from_string("[body]\ndiameter = \"300 um\"\nelement_radius = \"3 um\"\n");
     EXPECT_NEAR(c.real("body.diameter"), 300e-6, 1e-18);
     EXPECT_NEAR(c.real("body.element_radius"), 3e-6, 1e-20);
 }
@@ -81,8 +82,8 @@ TEST(CaseFile, ReportsSyntaxErrorLine) {
 }
 
 TEST(CaseFile, OverridesAreValidatedToo) {
-    const auto c = CaseFile::from_string("[body]\nseed = 1\n", "c.toml", {"body.seed=5",
-                                                                           "body.shape=box"});
+    const auto c =
+        CaseFile::from_string("[body]\nseed = 1\n", "c.toml", {"body.seed=5", "body.shape=box"});
     EXPECT_EQ(c.integer("body.seed"), 5);
     EXPECT_EQ(c.string("body.shape"), "box");
     EXPECT_NE(error_of("", {"body.sead=5"}).find("unknown key"), std::string::npos);

@@ -68,8 +68,8 @@ TEST(Packing, IsotropicBeamDirections) {
     const Body b = pack(p);
     Eigen::Matrix3d fabric = Eigen::Matrix3d::Zero();
     for (Index k = 0; k < b.beams.size(); ++k) {
-        const Vec3 n = (b.elements.position[b.beams.j[k]] - b.elements.position[b.beams.i[k]])
-                           .normalized();
+        const Vec3 n =
+            (b.elements.position[b.beams.j[k]] - b.elements.position[b.beams.i[k]]).normalized();
         fabric += n * n.transpose();
     }
     fabric /= b.beams.size();

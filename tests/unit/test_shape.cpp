@@ -11,8 +11,8 @@ TEST(Shape, HalfSphereRestsOnThePlaneFlatTopUp) {
     Shape s;
     s.kind = ShapeKind::HalfSphere;
     s.radius = 1.0;
-    EXPECT_NEAR(s.signed_distance(Vec3(0, 0, 0)), 0.0, 1e-15);   // lowest point
-    EXPECT_NEAR(s.signed_distance(Vec3(0, 0, 1)), 0.0, 1e-15);   // flat top
+    EXPECT_NEAR(s.signed_distance(Vec3(0, 0, 0)), 0.0, 1e-15);    // lowest point
+    EXPECT_NEAR(s.signed_distance(Vec3(0, 0, 1)), 0.0, 1e-15);    // flat top
     EXPECT_NEAR(s.signed_distance(Vec3(0, 0, 0.5)), -0.5, 1e-15); // inside
     EXPECT_GT(s.signed_distance(Vec3(0, 0, 1.5)), 0.0);
     EXPECT_NEAR(s.volume(), 2.0 / 3.0 * kPi, 1e-14);

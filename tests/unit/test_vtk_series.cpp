@@ -22,8 +22,12 @@ TEST(VtkSeries, ElementsAndBeamsReadBack) {
     b.sets.set("third_body", {0, 2});
     std::vector<double> temperature(b.elements.size(), 300.0);
     core::FieldRegistry fields;
-    fields.publish({"temperature", "K", core::FieldLocation::Element, 1,
-                    [&] { return std::span<const double>(temperature); }, {}});
+    fields.publish({"temperature",
+                    "K",
+                    core::FieldLocation::Element,
+                    1,
+                    [&] { return std::span<const double>(temperature); },
+                    {}});
     const auto dir = test::temp_dir("vtk_series");
     viz::VtkSeries vtk(dir);
     vtk.write(0.0, b, fields);

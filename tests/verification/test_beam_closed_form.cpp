@@ -35,8 +35,10 @@ struct Pair {
         s.x[1] = elements.position[1] + u;
         const double a = theta.norm();
         s.q[1] = a > 0 ? Quat(Eigen::AngleAxisd(a, theta / a)) : Quat::Identity();
-        for (auto& f : s.f) f.setZero();
-        for (auto& t : s.torque) t.setZero();
+        for (auto& f : s.f)
+            f.setZero();
+        for (auto& t : s.torque)
+            t.setZero();
         beams.add_forces(s);
         return {s.f[1], s.torque[1]};
     }
@@ -149,8 +151,10 @@ TEST(BeamClosedForm, ObjectiveUnderLargeRigidRotation) {
     s.x[1] = r * (p.elements.position[1] + u);
     s.q[0] = r;
     s.q[1] = r * Quat(Eigen::AngleAxisd(theta.norm(), theta.normalized()));
-    for (auto& f : s.f) f.setZero();
-    for (auto& t : s.torque) t.setZero();
+    for (auto& f : s.f)
+        f.setZero();
+    for (auto& t : s.torque)
+        t.setZero();
     beams.add_forces(s);
     EXPECT_LT((s.f[1] - r * f0).norm(), 1e-9 * f0.norm());
     EXPECT_LT((s.torque[1] - r * m0).norm(), 1e-9 * m0.norm());
@@ -158,8 +162,10 @@ TEST(BeamClosedForm, ObjectiveUnderLargeRigidRotation) {
     ElementState rigid = p.s;
     rigid.x[1] = r * p.elements.position[1];
     rigid.q = {r, r};
-    for (auto& f : rigid.f) f.setZero();
-    for (auto& t : rigid.torque) t.setZero();
+    for (auto& f : rigid.f)
+        f.setZero();
+    for (auto& t : rigid.torque)
+        t.setZero();
     beams.add_forces(rigid);
     EXPECT_LT(rigid.f[1].norm(), 1e-9 * f0.norm());
     EXPECT_LT(rigid.torque[1].norm(), 1e-9 * m0.norm());

@@ -25,13 +25,16 @@ struct Sample {
         beams = std::make_unique<CohesiveBeams>(body.beams, body.elements, BeamSection{});
         Rng rng(5);
         for (Index i = 0; i < s.size(); ++i) {
-            s.v[i] = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * 1e-5; // strain ~ v / c ~ 2e-5: linear vibration
+            s.v[i] = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) *
+                     1e-5; // strain ~ v / c ~ 2e-5: linear vibration
             s.w[i] = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * 1.0;
         }
     }
     void forces() {
-        for (auto& f : s.f) f.setZero();
-        for (auto& t : s.torque) t.setZero();
+        for (auto& f : s.f)
+            f.setZero();
+        for (auto& t : s.torque)
+            t.setZero();
         beams->add_forces(s);
     }
     double energy() const { return s.kinetic_energy() + beams->strain_energy(); }
@@ -75,8 +78,10 @@ TEST(Dynamics, MomentumConservedToRoundOff) {
     // Remove the initial net momentum so the test sees only what the forces add.
     const Vec3 p0 = m.s.linear_momentum();
     double total_mass = 0;
-    for (const double mi : m.s.mass) total_mass += mi;
-    for (auto& v : m.s.v) v -= p0 / total_mass;
+    for (const double mi : m.s.mass)
+        total_mass += mi;
+    for (auto& v : m.s.v)
+        v -= p0 / total_mass;
     const CriticalStep crit = critical_time_step(m.s, m.beams.get(), 0.0);
     const IntegratorSettings settings{0.2 * crit.dt, 0.0};
     m.forces();
@@ -104,7 +109,8 @@ TEST(Dynamics, QuaternionsStayUnit) {
         m.forces();
         kick(m.s, settings);
     }
-    for (const Quat& q : m.s.q) EXPECT_NEAR(q.norm(), 1.0, 1e-14);
+    for (const Quat& q : m.s.q)
+        EXPECT_NEAR(q.norm(), 1.0, 1e-14);
 }
 
 TEST(Dynamics, StepAboveTheEstimateDiverges) {
@@ -122,7 +128,9 @@ TEST(Dynamics, StepAboveTheEstimateDiverges) {
             kick(m.s, settings);
         }
         const double growth = m.energy() / e0;
-        if (factor < 1) EXPECT_LT(growth, 1.1) << factor;
-        else EXPECT_TRUE(!(growth < 10.0)) << factor << " grew only " << growth;
+        if (factor < 1)
+            EXPECT_LT(growth, 1.1) << factor;
+        else
+            EXPECT_TRUE(!(growth < 10.0)) << factor << " grew only " << growth;
     }
 }
