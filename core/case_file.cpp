@@ -235,8 +235,12 @@ CaseFile CaseFile::from_string(const std::string& text, const std::string& name,
         const auto dot = key.rfind('.');
         if (dot == std::string::npos)
             throw InputError("--set", 0, "expected a dotted key like body.seed, got '" + key + "'");
-        const std::string doc = "[" + key.substr(0, dot) + "]\n" + key.substr(dot + 1) + " = " +
-                                (literal ? val : "\"" + val + "\"") + "\n";
+        // Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + string&&.
+        std::string doc("[");
+        doc.append(key, 0, dot).append("]\n").append(key, dot + 1).append(" = ");
+        if (literal) doc.append(val);
+        else doc.append(1, '"').append(val).append(1, '"');
+        doc.append("\n");
         c.apply(doc, "--set " + o, true);
     }
     return c;
