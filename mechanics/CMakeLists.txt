@@ -2,6 +2,7 @@ add_library(abrade_mechanics
   cohesive_beams.cpp
   element_state.cpp
   integrator.cpp
+  tensile_test.cpp
   time_step.cpp
 )
 target_link_libraries(abrade_mechanics PUBLIC abrade_core)

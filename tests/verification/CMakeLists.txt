@@ -1,2 +1,2 @@
 abrade_test(verification_beams verification SOURCES test_beam_closed_form.cpp
-            test_dynamics_conservation.cpp LIBS abrade_mechanics)
+            test_dynamics_conservation.cpp test_tensile_calibration.cpp LIBS abrade_mechanics)

@@ -1,0 +1,40 @@
+#pragma once
+// Virtual tensile test (MODEL.md section 2, calibration): a box or cylinder sample
+// resting on z = 0 is stretched along z by frictionless platens (the bottom layer
+// held in z, the top layer moved by strain * height and held), starting from the
+// affine field, and relaxed with local damping to static equilibrium. Macro E is
+// the platen stress over the strain; macro nu the lateral contraction of the
+// middle half of the sample over the strain.
+#include "core/body.hpp"
+#include "mechanics/cohesive_beams.hpp"
+
+namespace abrade::mechanics {
+
+struct TensileResult {
+    double youngs_modulus = 0.0; ///< Pa
+    double poisson = 0.0;
+    double stress = 0.0; ///< Pa
+    int steps = 0;
+    double residual = 0.0; ///< largest out-of-balance force / mean beam force at the end
+};
+
+TensileResult virtual_tensile_test(const core::Body& sample, const BeamSection& section,
+                                   double strain = 1e-4, int max_steps = 20000,
+                                   double tolerance = 1e-4);
+
+} // namespace abrade::mechanics
+
+namespace abrade::mechanics {
+
+struct Calibration {
+    BeamSection section;   ///< calibrated r_mu and E_mu (nu_mu as given)
+    TensileResult check;   ///< the tensile test at the calibrated values
+    int tensile_tests = 0; ///< how many tests it took
+};
+
+/// Finds r_mu for the macro Poisson ratio (secant), then E_mu for the macro Young's
+/// modulus (the static response is linear in E_mu), each within rel_tol.
+Calibration calibrate(const core::Body& sample, double target_youngs_modulus, double target_poisson,
+                      BeamSection start, double rel_tol = 0.005);
+
+} // namespace abrade::mechanics
