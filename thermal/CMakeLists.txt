@@ -1,1 +1,2 @@
-# thermal: issue 4
+add_library(abrade_thermal property_table.cpp)
+target_link_libraries(abrade_thermal PUBLIC abrade_core)

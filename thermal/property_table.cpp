@@ -1,0 +1,42 @@
+#include "thermal/property_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace abrade::thermal {
+
+PropertyTable::PropertyTable(std::vector<double> temperatures, std::vector<double> values)
+    : t_(std::move(temperatures)), v_(std::move(values)) {
+    if (t_.empty()) throw std::invalid_argument("a property table needs at least one point");
+    if (t_.size() != v_.size())
+        throw std::invalid_argument("a property table needs as many values as temperatures");
+    for (std::size_t k = 0; k < t_.size(); ++k) {
+        if (!std::isfinite(t_[k]) || !std::isfinite(v_[k]))
+            throw std::invalid_argument("a property table holds only finite numbers");
+        if (k > 0 && !(t_[k] > t_[k - 1]))
+            throw std::invalid_argument("the temperatures of a property table must increase");
+    }
+}
+
+std::size_t PropertyTable::segment(double temperature) const {
+    const auto it = std::upper_bound(t_.begin(), t_.end(), temperature);
+    const auto k = static_cast<std::size_t>(it - t_.begin());
+    return std::clamp<std::size_t>(k, 1, t_.size() - 1) - 1;
+}
+
+double PropertyTable::operator()(double temperature) const {
+    if (t_.size() == 1 || temperature <= t_.front()) return v_.front();
+    if (temperature >= t_.back()) return v_.back();
+    const std::size_t k = segment(temperature);
+    const double w = (temperature - t_[k]) / (t_[k + 1] - t_[k]);
+    return v_[k] + w * (v_[k + 1] - v_[k]);
+}
+
+double PropertyTable::slope(double temperature) const {
+    if (t_.size() == 1 || !covers(temperature)) return 0.0;
+    const std::size_t k = segment(temperature);
+    return (v_[k + 1] - v_[k]) / (t_[k + 1] - t_[k]);
+}
+
+} // namespace abrade::thermal
