@@ -44,8 +44,10 @@ PackingParams packing_params(const CaseFile& c) {
         break;
     }
     case ShapeKind::Cylinder:
+    case ShapeKind::Disk:
         s.height = c.real("body.length");
         forbid("body.cap_height", "caps only");
+        forbid("body.top_radius", "caps only");
         break;
     default:
         forbid("body.cap_height", "caps only");

@@ -238,8 +238,10 @@ CaseFile CaseFile::from_string(const std::string& text, const std::string& name,
         // Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + string&&.
         std::string doc("[");
         doc.append(key, 0, dot).append("]\n").append(key, dot + 1).append(" = ");
-        if (literal) doc.append(val);
-        else doc.append(1, '"').append(val).append(1, '"');
+        if (literal)
+            doc.append(val);
+        else
+            doc.append(1, '"').append(val).append(1, '"');
         doc.append("\n");
         c.apply(doc, "--set " + o, true);
     }

@@ -38,16 +38,17 @@ std::vector<KeySpec> make_keys() {
     // [body]: shape and packing
     add("body.shape", T::String, "-", "\"half_sphere\"",
         "Shape of the body; every shape rests on the workpiece plane z = 0, flat top up.")
-        .choices = {"box", "cap", "cylinder", "half_sphere", "sphere"};
+        .choices = {"box", "cap", "cylinder", "disk", "half_sphere", "sphere"};
     positive(add("body.diameter", T::Real, "m", "300e-6",
-                 "Diameter of the sphere (sphere, half_sphere, cap) or of the cylinder."));
+                 "Diameter of the sphere (sphere, half_sphere, cap), cylinder or disk."));
     positive(add("body.cap_height", T::Real, "m", "",
                  "cap: height of the cut above the lowest point (or give body.top_radius)."));
     positive(add("body.top_radius", T::Real, "m", "",
                  "cap: radius of the flat top, the pressure surface (gives the cut height)."));
     positive(add("body.size", T::RealList, "m", "[100e-6, 100e-6, 100e-6]",
                  "box: edge lengths [x, y, z]."));
-    positive(add("body.length", T::Real, "m", "100e-6", "cylinder: length along z."));
+    positive(add("body.length", T::Real, "m", "100e-6",
+                 "cylinder: length along z; disk (axis along y, standing on its rim): thickness."));
     positive(add("body.element_radius", T::Real, "m", "",
                  "Mean element radius (give this or body.element_count)."));
     range(add("body.element_count", T::Integer, "-", "",

@@ -49,6 +49,14 @@ Parts parts(const Shape& s, const Vec3& p) {
         const Vec3 nr = rho > 0 ? Vec3(p.x() / rho, p.y() / rho, 0) : Vec3(1, 0, 0);
         return {{rho - s.radius, nr}, {p.z() - s.height, Vec3(0, 0, 1)}, {-p.z(), Vec3(0, 0, -1)}};
     }
+    case ShapeKind::Disk: {
+        // Axis along y through (0, 0, R): the disk stands on its rim.
+        const Vec3 v(p.x(), 0, p.z() - s.radius);
+        const double rho = v.norm();
+        const Vec3 nr = rho > 0 ? Vec3(v / rho) : Vec3(0, 0, -1);
+        const double h = 0.5 * s.height;
+        return {{rho - s.radius, nr}, {p.y() - h, Vec3(0, 1, 0)}, {-h - p.y(), Vec3(0, -1, 0)}};
+    }
     }
     throw std::logic_error("unknown shape");
 }
@@ -64,6 +72,50 @@ double Shape::signed_distance(const Vec3& p) const {
 }
 Vec3 Shape::outward_normal(const Vec3& p) const {
     return binding(*this, p).n;
+}
+
+std::vector<double> Shape::part_distances(const Vec3& p) const {
+    std::vector<double> out;
+    for (const Term& t : parts(*this, p))
+        out.push_back(t.d);
+    return out;
+}
+
+std::vector<std::string> Shape::part_names() const {
+    switch (kind) {
+    case ShapeKind::Sphere:
+        return {"sphere"};
+    case ShapeKind::HalfSphere:
+    case ShapeKind::Cap:
+        return {"sphere", "top"};
+    case ShapeKind::Box:
+        return {"x+", "x-", "y+", "y-", "top", "bottom"};
+    case ShapeKind::Cylinder:
+        return {"side", "top", "bottom"};
+    case ShapeKind::Disk:
+        return {"rim", "face+", "face-"};
+    }
+    return {};
+}
+
+std::vector<double> Shape::part_areas() const {
+    const double r = radius;
+    switch (kind) {
+    case ShapeKind::Sphere:
+        return {4 * kPi * r * r};
+    case ShapeKind::HalfSphere:
+        return {2 * kPi * r * r, kPi * r * r};
+    case ShapeKind::Cap:
+        return {2 * kPi * r * height, kPi * top_radius() * top_radius()};
+    case ShapeKind::Box:
+        return {size.y() * size.z(), size.y() * size.z(), size.x() * size.z(),
+                size.x() * size.z(), size.x() * size.y(), size.x() * size.y()};
+    case ShapeKind::Cylinder:
+        return {2 * kPi * r * height, kPi * r * r, kPi * r * r};
+    case ShapeKind::Disk:
+        return {2 * kPi * r * height, kPi * r * r, kPi * r * r};
+    }
+    return {};
 }
 
 Vec3 Shape::wall_push(const Vec3& p, double r) const {
@@ -84,6 +136,7 @@ double Shape::volume() const {
     case ShapeKind::Box:
         return size.x() * size.y() * size.z();
     case ShapeKind::Cylinder:
+    case ShapeKind::Disk:
         return kPi * radius * radius * height;
     }
     return 0.0;
@@ -93,6 +146,8 @@ Vec3 Shape::bbox_min() const {
     switch (kind) {
     case ShapeKind::Box:
         return Vec3(-0.5 * size.x(), -0.5 * size.y(), 0.0);
+    case ShapeKind::Disk:
+        return Vec3(-radius, -0.5 * height, 0.0);
     default:
         return Vec3(-radius, -radius, 0.0);
     }
@@ -112,6 +167,8 @@ Vec3 Shape::bbox_max() const {
         return Vec3(0.5 * size.x(), 0.5 * size.y(), size.z());
     case ShapeKind::Cylinder:
         return Vec3(radius, radius, height);
+    case ShapeKind::Disk:
+        return Vec3(radius, 0.5 * height, 2 * radius);
     }
     return Vec3::Zero();
 }
@@ -119,6 +176,7 @@ Vec3 Shape::bbox_max() const {
 double Shape::top_height() const {
     switch (kind) {
     case ShapeKind::Sphere:
+    case ShapeKind::Disk:
         return kInf;
     case ShapeKind::HalfSphere:
         return radius;
@@ -134,6 +192,7 @@ double Shape::top_height() const {
 double Shape::top_radius() const {
     switch (kind) {
     case ShapeKind::Sphere:
+    case ShapeKind::Disk:
         return 0.0;
     case ShapeKind::HalfSphere:
     case ShapeKind::Cylinder:
@@ -147,7 +206,8 @@ double Shape::top_radius() const {
 }
 
 const std::vector<std::string>& shape_kind_names() {
-    static const std::vector<std::string> names{"box", "cap", "cylinder", "half_sphere", "sphere"};
+    static const std::vector<std::string> names{"box",  "cap",         "cylinder",
+                                                "disk", "half_sphere", "sphere"};
     return names;
 }
 
@@ -157,6 +217,7 @@ ShapeKind shape_kind_from_string(const std::string& name) {
     if (name == "cap") return ShapeKind::Cap;
     if (name == "box") return ShapeKind::Box;
     if (name == "cylinder") return ShapeKind::Cylinder;
+    if (name == "disk") return ShapeKind::Disk;
     throw std::invalid_argument("unknown shape " + name);
 }
 
@@ -172,6 +233,8 @@ std::string to_string(ShapeKind kind) {
         return "box";
     case ShapeKind::Cylinder:
         return "cylinder";
+    case ShapeKind::Disk:
+        return "disk";
     }
     return "?";
 }

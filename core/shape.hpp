@@ -8,12 +8,13 @@
 
 namespace abrade::core {
 
-enum class ShapeKind { Sphere, HalfSphere, Cap, Box, Cylinder };
+enum class ShapeKind { Sphere, HalfSphere, Cap, Box, Cylinder, Disk };
 
 struct Shape {
     ShapeKind kind = ShapeKind::HalfSphere;
-    double radius = 150e-6;   ///< sphere, half sphere, cap: radius of the sphere; cylinder: radius
-    double height = 0.0;      ///< cap: cut height; cylinder: length
+    double radius =
+        150e-6;          ///< sphere, half sphere, cap: radius of the sphere; cylinder, disk: radius
+    double height = 0.0; ///< cap: cut height; cylinder: length along z; disk: thickness along y
     Vec3 size = Vec3::Zero(); ///< box: edge lengths
 
     /// Signed distance to the boundary, negative inside. Exact for interior points
@@ -32,6 +33,13 @@ struct Shape {
     double top_height() const;
     /// Radius of the flat top at z = top_height(); 0 for a sphere.
     double top_radius() const;
+
+    /// The boundary is made of parts (a sphere surface, planes, a cylinder side), in a
+    /// fixed order; these give each part's name and area.
+    std::vector<std::string> part_names() const;
+    std::vector<double> part_areas() const;
+    /// Signed distance from p to each part's full surface, in part order.
+    std::vector<double> part_distances(const Vec3& p) const;
 };
 
 ShapeKind shape_kind_from_string(const std::string& name);

@@ -31,21 +31,7 @@ CohesiveBeams::CohesiveBeams(const core::BeamStore& beams, const core::ElementSt
         a_i_[k] = n0; // elements start with identity orientation
         a_j_[k] = n0;
     }
-    // Element -> beams incidence, for the fixed-order gather.
-    const Index n = elements.size();
-    inc_offset_.assign(static_cast<size_t>(n) + 1, 0);
-    for (size_t k = 0; k < nb; ++k) {
-        ++inc_offset_[i_[k] + 1];
-        ++inc_offset_[j_[k] + 1];
-    }
-    for (Index e = 0; e < n; ++e)
-        inc_offset_[e + 1] += inc_offset_[e];
-    inc_.resize(2 * nb);
-    std::vector<Index> fill(inc_offset_.begin(), inc_offset_.end() - 1);
-    for (size_t k = 0; k < nb; ++k) {
-        inc_[fill[i_[k]]++] = static_cast<Index>(k);
-        inc_[fill[j_[k]]++] = static_cast<Index>(k);
-    }
+    inc_ = core::build_incidence(i_, j_, elements.size());
 }
 
 void CohesiveBeams::add_forces(ElementState& s) {
@@ -92,8 +78,8 @@ void CohesiveBeams::add_forces(ElementState& s) {
 #pragma omp parallel for schedule(static)
     for (Index e = 0; e < n; ++e) {
         Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-        for (Index p = inc_offset_[e]; p < inc_offset_[e + 1]; ++p) {
-            const Index k = inc_[p];
+        for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
+            const Index k = inc_.beam[p];
             if (broken_[k]) continue;
             if (j_[k] == e) {
                 f += fj_[k];

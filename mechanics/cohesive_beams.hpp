@@ -18,6 +18,7 @@
 // tau = |M_t| r_b / J, sigma_vm = sqrt(sigma^2 + 3 tau^2).
 #include "core/beam_store.hpp"
 #include "core/element_store.hpp"
+#include "core/incidence.hpp"
 #include "mechanics/element_state.hpp"
 
 #include <vector>
@@ -62,9 +63,8 @@ class CohesiveBeams {
         double axial, shear, coupling, bending, bending_far, torsion;
     };
     Stiffness stiffness(Index k) const;
-    /// Beams of each element (CSR), in increasing beam index.
-    const std::vector<Index>& incidence_offset() const { return inc_offset_; }
-    const std::vector<Index>& incidence() const { return inc_; }
+    /// Beams of each element, in increasing beam index.
+    const core::Incidence& incidence() const { return inc_; }
 
   private:
     std::vector<Index> i_, j_;
@@ -74,7 +74,7 @@ class CohesiveBeams {
     std::vector<double> strength_, sigma_vm_, sigma_, tau_, break_time_, energy_;
     std::vector<unsigned char> broken_;
     std::vector<Vec3> fj_, mi_, mj_; ///< per-beam force on j, moments on i and j
-    std::vector<Index> inc_offset_, inc_;
+    core::Incidence inc_;
 };
 
 } // namespace abrade::mechanics

@@ -1,2 +1,7 @@
-add_library(abrade_thermal property_table.cpp)
-target_link_libraries(abrade_thermal PUBLIC abrade_core)
+add_library(abrade_thermal
+  conduction_test.cpp
+  cvode_solver.cpp
+  property_table.cpp
+  thermal_network.cpp
+)
+target_link_libraries(abrade_thermal PUBLIC abrade_core PRIVATE abrade_sundials)

@@ -33,6 +33,19 @@ double PropertyTable::operator()(double temperature) const {
     return v_[k] + w * (v_[k + 1] - v_[k]);
 }
 
+double PropertyTable::integral(double a, double b) const {
+    if (b < a) return -integral(b, a);
+    // Break points inside (a, b), then the trapezoid rule per piece is exact.
+    std::vector<double> x{a};
+    for (const double t : t_)
+        if (t > a && t < b) x.push_back(t);
+    x.push_back(b);
+    double sum = 0.0;
+    for (std::size_t k = 1; k < x.size(); ++k)
+        sum += 0.5 * ((*this)(x[k - 1]) + (*this)(x[k])) * (x[k] - x[k - 1]);
+    return sum;
+}
+
 double PropertyTable::slope(double temperature) const {
     if (t_.size() == 1 || !covers(temperature)) return 0.0;
     const std::size_t k = segment(temperature);

@@ -16,6 +16,9 @@ class PropertyTable {
     double operator()(double temperature) const;
     /// d(value)/dT at the temperature (0 outside the table).
     double slope(double temperature) const;
+    /// Integral of the property from a to b (exact for the piecewise-linear table,
+    /// held values outside).
+    double integral(double a, double b) const;
     bool covers(double temperature) const {
         return temperature >= t_.front() && temperature <= t_.back();
     }

@@ -1,0 +1,171 @@
+// Heat conduction in the DEM against closed forms (MODEL.md section 5): a steady
+// bar, a semi-infinite body under constant flux, energy of an insulated body, and
+// lumped cooling by convection.
+#include "core/packing.hpp"
+#include "thermal/conduction_test.hpp"
+#include "thermal/cvode_solver.hpp"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace abrade;
+using namespace abrade::thermal;
+
+namespace {
+constexpr double kT0 = 293.15;
+
+core::Body box(double x, double y, double z, double r = 3e-6) {
+    core::PackingParams p;
+    p.shape.kind = core::ShapeKind::Box;
+    p.shape.size = Vec3(x, y, z);
+    p.radius_mean = r;
+    return core::pack(p);
+}
+
+Material constant_alumina() {
+    Material m;
+    m.conductivity = PropertyTable({kT0}, {37.0});
+    m.heat_capacity = PropertyTable({kT0}, {780.0});
+    return m;
+}
+
+core::Body bar(std::uint64_t seed, double length = 120e-6) {
+    core::PackingParams p;
+    p.shape.kind = core::ShapeKind::Box;
+    p.shape.size = Vec3(42e-6, 42e-6, length);
+    p.radius_mean = 3e-6;
+    p.seed = seed;
+    return core::pack(p);
+}
+
+// Calibrated once per test binary on three bars; the bar test below reports it.
+const ThermalCalibration& calibration() {
+    static const ThermalCalibration c =
+        calibrate_thermal_radius({bar(1), bar(2), bar(3)}, constant_alumina(), 37.0);
+    return c;
+}
+double calibrated_ratio() {
+    return calibration().ratio;
+}
+} // namespace
+
+TEST(HeatClosedForm, SteadyBarLinearProfileAndFlux) {
+    const ThermalCalibration& c = calibration();
+    std::printf("thermal radius ratio %.4f from three 42x42x120 um bars: mean K %.2f W/mK\n",
+                c.ratio, c.mean_conductivity);
+    for (const ConductionResult& r : c.checks) {
+        std::printf("  bar: K %.2f W/mK, profile deviation %.2f %% of the span\n", r.conductivity,
+                    100 * r.profile_deviation);
+        EXPECT_LT(r.profile_deviation, 0.02);
+    }
+    EXPECT_NEAR(c.mean_conductivity, 37.0, 0.02 * 37.0);
+    // An independent, longer packing: the scatter between packings of this size is a
+    // few per cent (README); this guards against gross errors only.
+    const ConductionResult other =
+        virtual_conduction_test(bar(7, 150e-6), constant_alumina(), c.ratio);
+    std::printf("  independent 42x42x150 um bar: K %.2f W/mK (%+.1f %%), profile deviation "
+                "%.2f %%\n",
+                other.conductivity, 100 * (other.conductivity - 37) / 37,
+                100 * other.profile_deviation);
+    EXPECT_LT(other.profile_deviation, 0.02);
+    EXPECT_NEAR(other.conductivity, 37.0, 0.1 * 37.0);
+}
+
+TEST(HeatClosedForm, SemiInfiniteBodyUnderConstantFlux) {
+    const double height = 180e-6, q = 2e8, t_end = 6e-5;
+    const core::Body b = box(42e-6, 42e-6, height);
+    const Material m = constant_alumina();
+    ThermalNetwork net(b, m, calibrated_ratio());
+    net.set_flux(q, exposed_area(b, {"top"}));
+    CvodeSolver cv(net, std::vector<double>(b.elements.size(), kT0), 0.0, {1e-7, 1e-6, 500000});
+    cv.advance(t_end);
+    const double alpha = 37.0 / (3900.0 * 780.0);
+    // Surface temperature from the top layers, extrapolated to z = height by a
+    // quadratic fit of T(depth) over the elements in the top 12 um.
+    Eigen::MatrixXd a(0, 3);
+    Eigen::VectorXd rhs(0);
+    double worst_depth_error = 0.0;
+    for (Index i = 0; i < b.elements.size(); ++i) {
+        if (!net.connected(i)) continue; // rattlers of the packing hold no beam
+        const double depth = height - b.elements.position[i].z();
+        const double x = depth / (2 * std::sqrt(alpha * t_end));
+        const double exact = 2 * q * std::sqrt(alpha * t_end) / 37.0 *
+                             (std::exp(-x * x) / std::sqrt(kPi) - x * std::erfc(x));
+        if (depth < 60e-6)
+            worst_depth_error =
+                std::max(worst_depth_error, std::abs(cv.temperatures()[i] - kT0 - exact) / exact);
+        if (depth < 12e-6) {
+            a.conservativeResize(a.rows() + 1, 3);
+            rhs.conservativeResize(rhs.size() + 1);
+            a.row(a.rows() - 1) << 1.0, depth, depth * depth;
+            rhs[rhs.size() - 1] = cv.temperatures()[i] - kT0;
+        }
+    }
+    const Eigen::Vector3d fit = a.colPivHouseholderQr().solve(rhs);
+    const double want = 2 * q * std::sqrt(t_end / (kPi * 37.0 * 3900.0 * 780.0));
+    std::printf("surface rise %.2f K, closed form %.2f K (%+.2f %%); worst element error "
+                "against the depth solution (top 60 um): %.2f %%\n",
+                fit[0], want, 100 * (fit[0] - want) / want, 100 * worst_depth_error);
+    EXPECT_NEAR(fit[0], want, 0.05 * want);
+    // The far side must not have warmed yet (semi-infinite).
+    double bottom = 0;
+    for (Index i = 0; i < b.elements.size(); ++i)
+        if (b.elements.position[i].z() < 10e-6)
+            bottom = std::max(bottom, cv.temperatures()[i] - kT0);
+    EXPECT_LT(bottom, 0.01 * want);
+}
+
+TEST(HeatClosedForm, InsulatedBodyKeepsEnergy) {
+    core::PackingParams p;
+    p.shape.kind = core::ShapeKind::HalfSphere;
+    p.shape.radius = 30e-6;
+    p.radius_mean = 3e-6;
+    const core::Body b = core::pack(p);
+    const auto heated = exposed_area(b, {"sphere"});
+    for (const bool variable : {false, true}) {
+        const Material m = variable ? Material{} : constant_alumina();
+        ThermalNetwork net(b, m, calibrated_ratio());
+        const double q = 3e8;
+        net.set_flux(q, heated);
+        std::vector<double> t0(b.elements.size(), kT0);
+        CvodeSolver cv(net, t0, 0.0, {1e-9, 1e-7, 500000});
+        const double t_end = 2e-4;
+        cv.advance(t_end);
+        double power = 0;
+        for (const double a : heated)
+            power += q * a;
+        const double stored = net.enthalpy(cv.temperatures().data(), kT0);
+        const double rel = std::abs(stored - power * t_end) / (power * t_end);
+        std::printf("%s properties: energy in %.6g J, stored %.6g J, relative error %.2g\n",
+                    variable ? "temperature-dependent" : "constant", power * t_end, stored, rel);
+        EXPECT_LT(rel, variable ? 1e-4 : 1e-6);
+    }
+}
+
+TEST(HeatClosedForm, LumpedCoolingByConvection) {
+    core::PackingParams p;
+    p.shape.kind = core::ShapeKind::Sphere;
+    p.shape.radius = 15e-6;
+    p.radius_mean = 3e-6;
+    const core::Body b = core::pack(p);
+    const double h = 1e5, hot = 600.0, ambient = kT0; // Biot h R / K = 0.04
+    ThermalNetwork net(b, constant_alumina(), calibrated_ratio());
+    net.set_convection(h, ambient, exposed_area(b, {"sphere"}));
+    CvodeSolver cv(net, std::vector<double>(b.elements.size(), hot), 0.0, {1e-7, 1e-6, 500000});
+    const double tau = 3900.0 * 780.0 * p.shape.radius / (3.0 * h);
+    for (const double t : {0.5 * tau, tau, 2 * tau}) {
+        cv.advance(t);
+        double mean = 0, vol = 0;
+        for (Index i = 0; i < b.elements.size(); ++i) {
+            mean += net.volume()[i] * cv.temperatures()[i];
+            vol += net.volume()[i];
+        }
+        mean /= vol;
+        const double want = ambient + (hot - ambient) * std::exp(-t / tau);
+        std::printf("t = %.2f tau: mean excess %.3f K, exponential %.3f K\n", t / tau,
+                    mean - ambient, want - ambient);
+        EXPECT_NEAR(mean - ambient, want - ambient, 0.02 * (want - ambient));
+    }
+}

@@ -1,0 +1,161 @@
+#include "thermal/cvode_solver.hpp"
+
+#include "core/errors.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace abrade::thermal {
+
+namespace {
+// RAII deleters for the C handles.
+struct ContextDeleter {
+    void operator()(SUNContext ctx) const { SUNContext_Free(&ctx); }
+};
+struct VectorDeleter {
+    void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct MemoryDeleter {
+    void operator()(void* mem) const { CVodeFree(&mem); }
+};
+struct SolverDeleter {
+    void operator()(SUNLinearSolver ls) const { SUNLinSolFree(ls); }
+};
+using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
+using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
+using MemoryPtr = std::unique_ptr<void, MemoryDeleter>;
+using SolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter>;
+} // namespace
+
+struct CvodeSolver::Impl {
+    const ThermalNetwork& net;
+    ContextPtr ctx;
+    VectorPtr y;
+    MemoryPtr mem;
+    SolverPtr ls;
+    std::vector<double> pdiag; ///< 1 - gamma J_ii
+    std::string last_error;
+
+    static int rhs(sunrealtype, N_Vector y, N_Vector ydot, void* data) {
+        auto* self = static_cast<Impl*>(data);
+        self->net.rhs(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+        return 0;
+    }
+    static int psetup(sunrealtype, N_Vector y, N_Vector, sunbooleantype, sunbooleantype* jcur,
+                      sunrealtype gamma, void* data) {
+        auto* self = static_cast<Impl*>(data);
+        self->net.jacobian_diagonal(N_VGetArrayPointer(y), self->pdiag.data());
+        for (double& d : self->pdiag)
+            d = 1.0 - gamma * d;
+        *jcur = SUNTRUE;
+        return 0;
+    }
+    static int psolve(sunrealtype, N_Vector, N_Vector, N_Vector r, N_Vector z, sunrealtype,
+                      sunrealtype, int, void* data) {
+        auto* self = static_cast<Impl*>(data);
+        const double* rv = N_VGetArrayPointer(r);
+        double* zv = N_VGetArrayPointer(z);
+        for (size_t i = 0; i < self->pdiag.size(); ++i)
+            zv[i] = rv[i] / self->pdiag[i];
+        return 0;
+    }
+    static void on_error(int code, const char* module, const char* function, char* msg,
+                         void* data) {
+        auto* self = static_cast<Impl*>(data);
+        std::ostringstream os;
+        os << module << "/" << function << " (" << code << "): " << msg;
+        self->last_error = os.str();
+    }
+    void check(int flag, const char* what) const {
+        if (flag < 0)
+            throw NumericalError(std::string("CVODE ") + what +
+                                 " failed: " + CVodeGetReturnFlagName(flag));
+    }
+};
+
+CvodeSolver::CvodeSolver(const ThermalNetwork& network, std::vector<double> initial, double t0,
+                         const CvodeSettings& s)
+    : impl_(new Impl{network, nullptr, nullptr, nullptr, nullptr, {}, {}}), t_(std::move(initial)),
+      time_(t0) {
+    SUNContext ctx = nullptr;
+    if (SUNContext_Create(nullptr, &ctx) != 0) throw NumericalError("SUNContext_Create failed");
+    impl_->ctx.reset(ctx);
+    const auto n = static_cast<sunindextype>(t_.size());
+    impl_->y.reset(N_VNew_Serial(n, ctx));
+    std::copy(t_.begin(), t_.end(), N_VGetArrayPointer(impl_->y.get()));
+    impl_->mem.reset(CVodeCreate(CV_BDF, ctx));
+    if (!impl_->mem) throw NumericalError("CVodeCreate failed");
+    void* mem = impl_->mem.get();
+    impl_->check(CVodeSetErrHandlerFn(mem, Impl::on_error, impl_.get()), "error handler");
+    impl_->check(CVodeInit(mem, Impl::rhs, t0, impl_->y.get()), "init");
+    impl_->check(CVodeSStolerances(mem, s.rtol, s.atol), "tolerances");
+    impl_->check(CVodeSetUserData(mem, impl_.get()), "user data");
+    impl_->check(CVodeSetMaxNumSteps(mem, s.max_steps), "max steps");
+    impl_->ls.reset(SUNLinSol_SPGMR(impl_->y.get(), SUN_PREC_LEFT, 0, ctx));
+    impl_->check(CVodeSetLinearSolver(mem, impl_->ls.get(), nullptr), "linear solver");
+    impl_->check(CVodeSetPreconditioner(mem, Impl::psetup, Impl::psolve), "preconditioner");
+    impl_->pdiag.assign(t_.size(), 1.0);
+}
+
+CvodeSolver::~CvodeSolver() = default;
+
+void CvodeSolver::advance(double t_out) {
+    if (t_out <= time_) return;
+    sunrealtype reached = time_;
+    const int flag = CVode(impl_->mem.get(), t_out, impl_->y.get(), &reached, CV_NORMAL);
+    if (flag < 0) {
+        std::ostringstream os;
+        os << "CVODE failed at t = " << reached << " s (aiming for " << t_out
+           << " s): " << CVodeGetReturnFlagName(flag);
+        if (!impl_->last_error.empty()) os << "; " << impl_->last_error;
+        throw NumericalError(os.str());
+    }
+    const double* y = N_VGetArrayPointer(impl_->y.get());
+    std::copy(y, y + t_.size(), t_.begin());
+    for (size_t i = 0; i < t_.size(); ++i)
+        if (!std::isfinite(t_[i])) {
+            std::ostringstream os;
+            os << "temperature of element " << i << " is " << t_[i] << " at t = " << reached
+               << " s";
+            throw NumericalError(os.str());
+        }
+    time_ = reached;
+}
+
+void CvodeSolver::reinit() {
+    impl_->check(CVodeReInit(impl_->mem.get(), time_, impl_->y.get()), "reinit");
+}
+
+CvodeStats CvodeSolver::stats() const {
+    void* mem = impl_->mem.get();
+    CvodeStats s;
+    CVodeGetNumSteps(mem, &s.steps);
+    CVodeGetNumRhsEvals(mem, &s.rhs_evals);
+    CVodeGetNumLinIters(mem, &s.linear_iterations);
+    CVodeGetNumPrecEvals(mem, &s.preconditioner_setups);
+    CVodeGetNumErrTestFails(mem, &s.error_test_failures);
+    CVodeGetNumNonlinSolvConvFails(mem, &s.nonlinear_failures);
+    CVodeGetNumJtimesEvals(mem, &s.jtimes_evals);
+    return s;
+}
+
+long explicit_euler(const ThermalNetwork& network, std::vector<double>& temperature, double t0,
+                    double t1, double dt) {
+    std::vector<double> rate(temperature.size());
+    long steps = 0;
+    for (double t = t0; t < t1 - 1e-15 * t1; t += dt, ++steps) {
+        const double h = std::min(dt, t1 - t);
+        network.rhs(temperature.data(), rate.data());
+        for (size_t i = 0; i < temperature.size(); ++i)
+            temperature[i] += h * rate[i];
+    }
+    return steps;
+}
+
+} // namespace abrade::thermal

@@ -1,0 +1,142 @@
+#include "thermal/thermal_network.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace abrade::thermal {
+
+ThermalNetwork::ThermalNetwork(const core::Body& body, Material material,
+                               double thermal_radius_ratio)
+    : material_(std::move(material)), i_(body.beams.i), j_(body.beams.j) {
+    const auto& e = body.elements;
+    const Index n = e.size();
+    double sum = 0.0;
+    for (Index k = 0; k < n; ++k)
+        sum += e.volume(k);
+    volume_.resize(static_cast<size_t>(n));
+    for (Index k = 0; k < n; ++k)
+        volume_[k] = body.shape.volume() * e.volume(k) / sum;
+    geometry_.resize(i_.size());
+    for (size_t k = 0; k < i_.size(); ++k) {
+        const double r = thermal_radius_ratio * 0.5 * (e.radius[i_[k]] + e.radius[j_[k]]);
+        geometry_[k] = kPi * r * r / body.beams.length0[k];
+    }
+    inc_ = core::build_incidence(i_, j_, n);
+    fixed_.assign(static_cast<size_t>(n), 0);
+}
+
+void ThermalNetwork::set_flux(double q, std::vector<double> area) {
+    q_ = q;
+    flux_area_ = std::move(area);
+}
+
+void ThermalNetwork::set_convection(double h, double ambient, std::vector<double> area) {
+    h_ = h;
+    ambient_ = ambient;
+    convection_area_ = std::move(area);
+}
+
+void ThermalNetwork::set_fixed(const std::vector<Index>& elements) {
+    for (const Index i : elements)
+        fixed_[i] = 1;
+}
+
+void ThermalNetwork::rhs(const double* t, double* rate) const {
+    const Index n = size();
+#pragma omp parallel for schedule(static)
+    for (Index e = 0; e < n; ++e) {
+        if (fixed_[e]) {
+            rate[e] = 0.0;
+            continue;
+        }
+        double q = 0.0;
+        for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
+            const Index k = inc_.beam[p];
+            if (!broken_.empty() && broken_[k]) continue;
+            const Index other = i_[k] == e ? j_[k] : i_[k];
+            q += conductance(k, t[e], t[other]) * (t[other] - t[e]);
+        }
+        if (!flux_area_.empty()) q += q_ * flux_area_[e];
+        if (!convection_area_.empty()) q -= h_ * convection_area_[e] * (t[e] - ambient_);
+        if (!power_.empty()) q += power_[e];
+        rate[e] = q / capacity(e, t[e]);
+    }
+}
+
+void ThermalNetwork::jacobian_diagonal(const double* t, double* diag) const {
+    const Index n = size();
+#pragma omp parallel for schedule(static)
+    for (Index e = 0; e < n; ++e) {
+        if (fixed_[e]) {
+            diag[e] = 0.0;
+            continue;
+        }
+        double g = 0.0;
+        for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
+            const Index k = inc_.beam[p];
+            if (!broken_.empty() && broken_[k]) continue;
+            const Index other = i_[k] == e ? j_[k] : i_[k];
+            g += conductance(k, t[e], t[other]);
+        }
+        if (!convection_area_.empty()) g += h_ * convection_area_[e];
+        diag[e] = -g / capacity(e, t[e]);
+    }
+}
+
+double ThermalNetwork::explicit_limit(const double* t) const {
+    std::vector<double> diag(static_cast<size_t>(size()));
+    jacobian_diagonal(t, diag.data());
+    double limit = kInf;
+    // Gershgorin: the spectrum of the conduction operator lies within 2 |diag|.
+    for (const double d : diag)
+        if (d < 0) limit = std::min(limit, 2.0 / (2.0 * -d));
+    return limit;
+}
+
+double ThermalNetwork::enthalpy(const double* t, double reference) const {
+    double sum = 0.0;
+    for (Index e = 0; e < size(); ++e)
+        sum += material_.density * volume_[e] * material_.heat_capacity.integral(reference, t[e]);
+    return sum;
+}
+
+double ThermalNetwork::boundary_power(const double* t) const {
+    double p = 0.0;
+    for (Index e = 0; e < size(); ++e) {
+        if (fixed_[e]) continue;
+        if (!flux_area_.empty()) p += q_ * flux_area_[e];
+        if (!convection_area_.empty()) p -= h_ * convection_area_[e] * (t[e] - ambient_);
+        if (!power_.empty()) p += power_[e];
+    }
+    return p;
+}
+
+std::vector<double> exposed_area(const core::Body& body, const std::vector<std::string>& parts,
+                                 const std::vector<Index>& exclude) {
+    const auto names = body.shape.part_names();
+    const auto areas = body.shape.part_areas();
+    const auto& e = body.elements;
+    const double tol = 0.5 * body.report.mean_radius;
+    std::vector<unsigned char> skip(static_cast<size_t>(e.size()), 0);
+    for (const Index i : exclude)
+        skip[i] = 1;
+    std::vector<double> out(static_cast<size_t>(e.size()), 0.0);
+    for (const std::string& part : parts) {
+        const auto it = std::find(names.begin(), names.end(), part);
+        if (it == names.end()) throw std::invalid_argument("shape has no boundary part " + part);
+        const auto p = static_cast<size_t>(it - names.begin());
+        std::vector<Index> members;
+        double sum_r2 = 0.0;
+        for (Index i = 0; i < e.size(); ++i) {
+            if (body.shape.part_distances(e.position[i])[p] + e.radius[i] >= -tol) {
+                members.push_back(i);
+                sum_r2 += e.radius[i] * e.radius[i];
+            }
+        }
+        for (const Index i : members)
+            if (!skip[i]) out[i] += areas[p] * e.radius[i] * e.radius[i] / sum_r2;
+    }
+    return out;
+}
+
+} // namespace abrade::thermal

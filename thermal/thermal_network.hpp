@@ -1,0 +1,86 @@
+#pragma once
+// Heat conduction inside the DEM (MODEL.md section 5). One temperature per
+// element; the energy balance
+//     C_i(T_i) dT_i/dt = sum_j G_ij (T_j - T_i) + Q_i - h a_i (T_i - T_amb)
+// with C_i = rho_M c_p(T_i) V_i from the REAL density and V_i each element's share
+// of the body volume (the body volume spread over the elements in proportion to
+// their own volumes), and G_ij = K(T_ij) A_th / L_ij through each intact beam,
+// A_th = pi (r_th (R_i + R_j) / 2)^2, T_ij the mean of its two ends.
+// Elements of fixed temperature have dT/dt = 0.
+#include "core/body.hpp"
+#include "core/incidence.hpp"
+#include "thermal/property_table.hpp"
+
+#include <span>
+#include <vector>
+
+namespace abrade::thermal {
+
+struct Material {
+    double density = 3900.0; ///< real density, kg/m3
+    PropertyTable conductivity{{293.15, 473.15, 923.15}, {37.0, 20.0, 9.0}};        ///< W/mK
+    PropertyTable heat_capacity{{293.15, 473.15, 923.15}, {780.0, 1046.0, 1225.0}}; ///< J/kgK
+};
+
+class ThermalNetwork {
+  public:
+    ThermalNetwork(const core::Body& body, Material material, double thermal_radius_ratio);
+
+    Index size() const { return static_cast<Index>(volume_.size()); }
+    /// Imposed heat flux density q over elements with heated areas a_i (Q_i = q a_i).
+    void set_flux(double q, std::vector<double> area);
+    /// Convection h a_i (T_amb - T_i).
+    void set_convection(double h, double ambient, std::vector<double> area);
+    /// Elements held at their current temperature.
+    void set_fixed(const std::vector<Index>& elements);
+    /// Extra heat power per element (W), e.g. friction power; empty for none.
+    void set_power(std::vector<double> power) { power_ = std::move(power); }
+    /// Beams that no longer conduct (broken); empty: all conduct.
+    void set_broken(std::span<const unsigned char> broken) { broken_ = broken; }
+
+    void rhs(const double* temperature, double* rate) const;
+    /// Diagonal of d(rate)/dT with the coefficients frozen at T (for the preconditioner).
+    void jacobian_diagonal(const double* temperature, double* diag) const;
+    /// Explicit stability limit of forward Euler at these temperatures: min C_i / sum G.
+    double explicit_limit(const double* temperature) const;
+    /// Heat stored above the reference temperature: sum V_i rho int_ref^T c_p.
+    double enthalpy(const double* temperature, double reference) const;
+    /// Net power entering through flux, extra power and convection (W).
+    double boundary_power(const double* temperature) const;
+
+    double capacity(Index i, double t) const {
+        return material_.density * material_.heat_capacity(t) * volume_[i];
+    }
+    const std::vector<double>& volume() const { return volume_; }
+    double conductance(Index k, double ti, double tj) const {
+        return material_.conductivity(0.5 * (ti + tj)) * geometry_[k];
+    }
+    const Material& material() const { return material_; }
+    /// True when the element has at least one conducting beam (an element without
+    /// one, a rattler of the packing, exchanges heat only through its sources).
+    bool connected(Index e) const {
+        for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p)
+            if (broken_.empty() || !broken_[inc_.beam[p]]) return true;
+        return false;
+    }
+
+  private:
+    Material material_;
+    std::vector<Index> i_, j_;
+    std::vector<double> geometry_; ///< A_th / L per beam
+    std::vector<double> volume_;
+    core::Incidence inc_;
+    double q_ = 0.0, h_ = 0.0, ambient_ = 293.15;
+    std::vector<double> flux_area_, convection_area_, power_;
+    std::vector<unsigned char> fixed_;
+    std::span<const unsigned char> broken_;
+};
+
+/// Elements on each part of the shape's boundary: those whose surface comes within
+/// half a mean radius of the part. Returns, per element, the area it exposes on the
+/// given parts: each part's area shared over its surface elements in proportion to
+/// R_i^2. Elements in `exclude` (for instance the heated ones) get none of it.
+std::vector<double> exposed_area(const core::Body& body, const std::vector<std::string>& parts,
+                                 const std::vector<Index>& exclude = {});
+
+} // namespace abrade::thermal
