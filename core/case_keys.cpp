@@ -86,6 +86,52 @@ std::vector<KeySpec> make_keys() {
                  "Height of the plane splitting bottom_zone (below) from top_zone (above); "
                  "absent: no zones."));
 
+    // [effects]
+    add("effects.list", T::StringList, "-", "[]",
+        "Effects the scene runs; nothing else is allocated or computed. conduction: heat "
+        "through beams; flux: imposed flux density over the heated region; convection: to "
+        "ambient from exposed surfaces.")
+        .choices = {"conduction", "convection", "flux"};
+
+    // [material]: macro properties, linear between the points
+    add("material.temperatures", T::RealList, "degC", "[20.0, 200.0, 650.0]",
+        "Temperatures of the property tables (strictly increasing; held outside).");
+    positive(add("material.conductivity", T::RealList, "W/mK", "[37.0, 20.0, 9.0]",
+                 "Thermal conductivity K at material.temperatures."));
+    positive(add("material.heat_capacity", T::RealList, "J/kgK", "[780.0, 1046.0, 1225.0]",
+                 "Specific heat capacity c_p at material.temperatures."));
+    positive(add("material.density", T::Real, "kg/m3", "3900.0",
+                 "Real density (heat capacity); never the micro density of mass scaling."));
+
+    // [thermal]
+    add("thermal.initial_temperature", T::Real, "degC", "20.0", "Initial temperature.");
+    positive(add("thermal.radius_ratio", T::Real, "-", "0.9217",
+                 "Thermal radius ratio r_th: A_th = pi (r_th (R_i + R_j)/2)^2. Default: "
+                 "calibrated by the virtual conduction test (README)."));
+    range(add("thermal.flux", T::Real, "W/m2", "0.0", "Imposed flux density q_g."), 0, kBig);
+    add("thermal.flux_region", T::String, "-", "\"strip\"",
+        "strip: |x| <= flux_half_length across the whole body (the paper's 2D contact); "
+        "patch: x^2 + y^2 <= flux_radius^2.")
+        .choices = {"patch", "strip"};
+    positive(add("thermal.flux_half_length", T::Real, "m", "17.5e-6",
+                 "strip: half the contact length (the paper's is 35 um)."));
+    positive(add("thermal.flux_radius", T::Real, "m", "17.5e-6", "patch: its radius."));
+    add("thermal.flux_part", T::String, "-", "\"\"",
+        "Boundary part that receives the flux; empty: the part touching the workpiece.");
+    range(add("thermal.convection_h", T::Real, "W/m2K", "1e4",
+              "Convection coefficient on the convective parts."),
+          0, kBig);
+    add("thermal.ambient_temperature", T::Real, "degC", "20.0", "Ambient temperature.");
+    add("thermal.convective_parts", T::StringList, "-", "[]",
+        "Boundary parts that convect; empty: the curved parts (sphere, rim, side).");
+    positive(add("thermal.rtol", T::Real, "-", "1e-5", "CVODE relative tolerance."));
+    positive(add("thermal.atol", T::Real, "K", "1e-3", "CVODE absolute tolerance."));
+
+    // [run]
+    range(add("run.t_end", T::Real, "s", "0.0", "Simulated time."), 0, kBig);
+    positive(add("run.output_interval", T::Real, "s", "5e-5",
+                 "Interval of series.csv rows and VTK steps."));
+
     // [output]
     add("output.vtk", T::Boolean, "-", "true", "Write vtk/elements.pvd and vtk/beams.pvd.");
 

@@ -1,5 +1,5 @@
-add_library(abrade_coupling run_case.cpp)
-target_link_libraries(abrade_coupling PUBLIC abrade_core abrade_viz
+add_library(abrade_coupling run_case.cpp thermal_scene.cpp)
+target_link_libraries(abrade_coupling PUBLIC abrade_core abrade_viz abrade_mechanics abrade_thermal
                                       PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(abrade main.cpp)

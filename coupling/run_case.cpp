@@ -5,14 +5,17 @@
 #include "core/errors.hpp"
 #include "core/field_registry.hpp"
 #include "core/progress.hpp"
+#include "coupling/thermal_scene.hpp"
 #include "viz/body_file.hpp"
 #include "viz/vtk_series.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <fcntl.h>
 #include <fstream>
+#include <optional>
 #include <unistd.h>
 
 namespace abrade::coupling {
@@ -49,6 +52,7 @@ struct Prepared {
     core::CaseFile c;
     core::PackingParams packing;
     fs::path out;
+    std::vector<std::string> effects;
 };
 
 Prepared prepare(const RunOptions& o) {
@@ -57,9 +61,14 @@ Prepared prepare(const RunOptions& o) {
     if (c.has("sets.zone_height") && c.real("sets.zone_height") >= p.shape.bbox_max().z())
         c.fail("sets.zone_height", "the zone plane is at or above the body's top (" +
                                        std::to_string(p.shape.bbox_max().z()) + " m)");
+    std::vector<std::string> effects = c.strings("effects.list");
+    std::sort(effects.begin(), effects.end());
+    if (std::adjacent_find(effects.begin(), effects.end()) != effects.end())
+        c.fail("effects.list", "an effect is listed twice");
+    check_thermal_keys(c, p.shape, effects);
     fs::path out = results_dir(o, c);
     check_writable(out);
-    return {std::move(c), p, std::move(out)};
+    return {std::move(c), p, std::move(out), std::move(effects)};
 }
 
 void write_json_atomically(const nlohmann::json& j, const fs::path& file) {
@@ -107,9 +116,79 @@ fs::path run_case(const RunOptions& options) {
     if (!body_path.empty() && body_source == "packed") viz::save_body(body, body_path);
 
     core::FieldRegistry fields;
-    if (c.boolean("output.vtk")) {
-        viz::VtkSeries vtk(prep.out / "vtk");
-        vtk.write(0.0, body, fields);
+    std::optional<viz::VtkSeries> vtk;
+    if (c.boolean("output.vtk")) vtk.emplace(prep.out / "vtk");
+    nlohmann::json stage_s = nlohmann::json::object();
+    nlohmann::json measures = nlohmann::json::object();
+    long steps = 0;
+    const double t_end = prep.effects.empty() ? 0.0 : c.real("run.t_end");
+
+    if (prep.effects.empty()) {
+        if (vtk) vtk->write(0.0, body, fields);
+    } else {
+        // Thermal-only scene (mechanics and contacts come with the wear scene).
+        const auto t_build = std::chrono::steady_clock::now();
+        ThermalScene scene = build_thermal_scene(c, body, prep.effects);
+        thermal::CvodeSolver cvode(*scene.network,
+                                   std::vector<double>(body.elements.size(), scene.initial), 0.0,
+                                   scene.cvode);
+        fields.publish({"temperature",
+                        "K",
+                        core::FieldLocation::Element,
+                        1,
+                        [&] { return std::span<const double>(cvode.temperatures()); },
+                        {}});
+        stage_s["thermal_setup"] =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
+        std::ofstream series(prep.out / "series.csv");
+        series << "time_s,peak_temperature_C,isotherm_200C_height_um,energy_in_J,enthalpy_J,"
+                  "cvode_steps\n";
+        series.precision(10);
+        double energy_in = 0.0, peak = scene.initial;
+        double last_power = scene.network->boundary_power(cvode.temperatures().data());
+        auto row = [&](double t) {
+            const auto& temp = cvode.temperatures();
+            const double now_peak = *std::max_element(temp.begin(), temp.end());
+            peak = std::max(peak, now_peak);
+            series << t << "," << now_peak - kZeroCelsius << ","
+                   << 1e6 * isotherm_height(body, temp, 200.0 + kZeroCelsius) << "," << energy_in
+                   << "," << scene.network->enthalpy(temp.data(), scene.initial) << ","
+                   << cvode.stats().steps << "\n";
+            if (vtk) vtk->write(t, body, fields);
+        };
+        row(0.0);
+        const double dt_out = c.real("run.output_interval");
+        core::Progress progress("thermal", options.quiet);
+        const auto t_solve = std::chrono::steady_clock::now();
+        for (int k = 1; k * dt_out < t_end + 0.5 * dt_out; ++k) {
+            const double t = std::min(k * dt_out, t_end);
+            const double t_prev = cvode.time();
+            cvode.advance(t);
+            const double power = scene.network->boundary_power(cvode.temperatures().data());
+            energy_in += 0.5 * (power + last_power) * (t - t_prev);
+            last_power = power;
+            row(t);
+            progress.update(t / t_end, std::to_string(cvode.stats().steps) + " CVODE steps");
+        }
+        progress.done();
+        stage_s["thermal_solve"] =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count();
+        const auto st = cvode.stats();
+        steps = st.steps;
+        measures["peak_temperature_C"] = peak - kZeroCelsius;
+        measures["isotherm_200C_height_um"] =
+            1e6 * isotherm_height(body, cvode.temperatures(), 200.0 + kZeroCelsius);
+        measures["heated_elements"] = scene.heated.size();
+        measures["heated_area_m2"] = scene.heated_area;
+        measures["energy_in_J"] = energy_in;
+        measures["enthalpy_J"] =
+            scene.network->enthalpy(cvode.temperatures().data(), scene.initial);
+        measures["cvode"] = {{"steps", st.steps},
+                             {"rhs_evals", st.rhs_evals},
+                             {"linear_iterations", st.linear_iterations},
+                             {"preconditioner_setups", st.preconditioner_setups},
+                             {"error_test_failures", st.error_test_failures},
+                             {"nonlinear_failures", st.nonlinear_failures}};
     }
 
     const auto& r = body.report;
@@ -134,9 +213,12 @@ fs::path run_case(const RunOptions& options) {
     for (const auto& name : body.sets.names())
         sets[name] = body.sets.get(name).size();
     s["sets"] = sets;
-    s["effects"] = nlohmann::json::array();
-    s["steps"] = 0;
-    s["t_end_s"] = 0.0;
+    s["effects"] = prep.effects;
+    s["steps"] = steps;
+    s["t_end_s"] = t_end;
+    s["stage_wall_s"] = stage_s;
+    for (const auto& [key, value] : measures.items())
+        s[key] = value;
     s["keys"] = c.given();
     s["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_json_atomically(s, prep.out / "summary.json");

@@ -1,0 +1,35 @@
+#pragma once
+// The thermal part of a scene: the conduction network with the heat inputs and
+// losses the case asks for, and the thermal measures (peak temperature, height of
+// the 200 C isotherm).
+#include "core/body.hpp"
+#include "core/case_file.hpp"
+#include "thermal/cvode_solver.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace abrade::coupling {
+
+struct ThermalScene {
+    std::unique_ptr<thermal::ThermalNetwork> network;
+    std::vector<Index> heated; ///< elements receiving the imposed flux
+    double heated_area = 0.0;  ///< m2
+    double initial = 293.15;   ///< K
+    thermal::CvodeSettings cvode;
+};
+
+/// Checks the [thermal] and [material] keys against the body and builds the scene.
+ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body,
+                                 const std::vector<std::string>& effects);
+/// Validation of the keys that needs no body (runs before packing).
+void check_thermal_keys(const core::CaseFile& c, const core::Shape& shape,
+                        const std::vector<std::string>& effects);
+
+/// Highest point of the isotherm T = level, interpolated along the beams whose ends
+/// straddle it (0 when no element reaches it).
+double isotherm_height(const core::Body& body, const std::vector<double>& temperature,
+                       double level);
+
+} // namespace abrade::coupling
