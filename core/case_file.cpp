@@ -20,6 +20,7 @@ double unit_factor(const std::string& si, const std::string& given) {
         {"m", {{"m", 1}, {"mm", 1e-3}, {"um", 1e-6}, {"nm", 1e-9}}},
         {"s", {{"s", 1}, {"ms", 1e-3}, {"us", 1e-6}, {"ns", 1e-9}}},
         {"W/m2K", {{"W/m2K", 1}}},
+        {"m/s", {{"m/s", 1}}},
         {"Pa", {{"Pa", 1}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}}},
         {"N", {{"N", 1}, {"mN", 1e-3}}},
         {"W/m2", {{"W/m2", 1}, {"W/mm2", 1e6}}},

@@ -88,10 +88,13 @@ std::vector<KeySpec> make_keys() {
 
     // [effects]
     add("effects.list", T::StringList, "-", "[]",
-        "Effects the scene runs; nothing else is allocated or computed. conduction: heat "
-        "through beams; flux: imposed flux density over the heated region; convection: to "
-        "ambient from exposed surfaces.")
-        .choices = {"conduction", "convection", "flux"};
+        "Effects the scene runs; nothing else is allocated or computed. Mechanics: beams "
+        "(cohesive beams), failure (von Mises), plane_contact (workpiece), friction "
+        "(Tangential Friction), pair_contact (elements not bonded), adhesion (third body), "
+        "load (pressure surface), two_zone (the paper's zones). Heat: conduction, flux, "
+        "convection.")
+        .choices = {"adhesion", "beams",    "conduction", "convection", "failure",     "flux",
+                    "friction", "load", "pair_contact", "plane_contact", "two_zone"};
 
     // [material]: macro properties, linear between the points
     add("material.temperatures", T::RealList, "degC", "[20.0, 200.0, 650.0]",
@@ -127,10 +130,50 @@ std::vector<KeySpec> make_keys() {
     positive(add("thermal.rtol", T::Real, "-", "1e-5", "CVODE relative tolerance."));
     positive(add("thermal.atol", T::Real, "K", "1e-3", "CVODE absolute tolerance."));
 
+    // [micro]: cohesive beams and mass scaling
+    positive(add("micro.radius_ratio", T::Real, "-", "0.445", "r_mu: beam radius / mean radius."));
+    range(add("micro.poisson", T::Real, "-", "0.3", "nu_mu of the beams."), 0, 0.5);
+    positive(add("micro.youngs_modulus", T::Real, "Pa", "4015e9",
+                 "E_mu at room temperature (the top zone in two-zone mode)."));
+    positive(add("micro.youngs_modulus_hot", T::Real, "Pa", "3575e9",
+                 "two_zone: E_mu of the bottom zone (650 C)."));
+    positive(add("micro.failure_stress", T::Real, "Pa", "1e9", "sigma_f_mu."));
+    positive(add("micro.failure_constant", T::Real, "-", "1.0",
+                 "C: beams break when sigma_vm > C sigma_f_mu (WFA 1, SG 2.2)."));
+    positive(add("micro.total_mass", T::Real, "kg", "10.0",
+                 "Mass scaling: the micro density makes the body weigh this much."));
+
+    // [contact]
+    positive(add("contact.stiffness", T::Real, "N/m", "1e6", "kappa of every contact law."));
+    range(add("contact.restitution", T::Real, "-", "0.8", "Coefficient of restitution."), 0.01,
+          1);
+    range(add("contact.friction", T::Real, "-", "0.7", "mu_mu, element on the workpiece."), 0,
+          10);
+    range(add("contact.friction_third_body", T::Real, "-", "0.05",
+              "Friction when a third-body element takes part."),
+          0, 10);
+    range(add("contact.adhesion", T::Real, "-", "1e-3",
+              "gamma: third body with grain and with third body (F = gamma kappa R_eff)."),
+          0, 1);
+    range(add("contact.adhesion_workpiece", T::Real, "-", "1e-4",
+              "gamma: third body with the workpiece."),
+          0, 1);
+    positive(add("contact.adhesion_range", T::Real, "-", "0.05",
+                 "Adhesion acts while the gap is below this times R_eff."));
+
+    // [load], [workpiece]
+    positive(add("load.pressure", T::Real, "Pa", "105e6", "p_r on the pressure surface."));
+    positive(add("load.pressure_radius", T::Real, "m", "",
+                 "R_ps: F = p_r pi R_ps^2 (default: the radius of the body's flat top)."));
+    positive(add("workpiece.speed", T::Real, "m/s", "30.0", "Sliding speed s (along +x)."));
+
     // [run]
     range(add("run.t_end", T::Real, "s", "0.0", "Simulated time."), 0, kBig);
     positive(add("run.output_interval", T::Real, "s", "5e-5",
                  "Interval of series.csv rows and VTK steps."));
+    positive(add("run.dt", T::Real, "s", "", "Mechanical time step (default: dt_factor x dt_crit)."));
+    positive(add("run.dt_factor", T::Real, "-", "0.1",
+                 "Mechanical step as a fraction of the critical-step estimate."));
 
     // [output]
     add("output.vtk", T::Boolean, "-", "true", "Write vtk/elements.pvd and vtk/beams.pvd.");

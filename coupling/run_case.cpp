@@ -6,6 +6,7 @@
 #include "core/field_registry.hpp"
 #include "core/progress.hpp"
 #include "coupling/thermal_scene.hpp"
+#include "coupling/wear_scene.hpp"
 #include "viz/body_file.hpp"
 #include "viz/vtk_series.hpp"
 
@@ -66,6 +67,13 @@ Prepared prepare(const RunOptions& o) {
     if (std::adjacent_find(effects.begin(), effects.end()) != effects.end())
         c.fail("effects.list", "an effect is listed twice");
     check_thermal_keys(c, p.shape, effects);
+    check_wear_keys(c, p.shape, effects);
+    const bool mech = std::any_of(effects.begin(), effects.end(), is_mechanical);
+    const bool heat = std::any_of(effects.begin(), effects.end(),
+                                  [](const std::string& e) { return !is_mechanical(e); });
+    if (mech && heat)
+        c.fail("effects.list", "coupled thermo-mechanical scenes come with issue 6; list "
+                               "mechanical or thermal effects, not both");
     fs::path out = results_dir(o, c);
     check_writable(out);
     return {std::move(c), p, std::move(out), std::move(effects)};
@@ -123,8 +131,13 @@ fs::path run_case(const RunOptions& options) {
     long steps = 0;
     const double t_end = prep.effects.empty() ? 0.0 : c.real("run.t_end");
 
+    const bool mechanical = std::any_of(prep.effects.begin(), prep.effects.end(), is_mechanical);
     if (prep.effects.empty()) {
         if (vtk) vtk->write(0.0, body, fields);
+    } else if (mechanical) {
+        measures = run_wear_scene(c, body, prep.effects, prep.out, vtk, options.quiet);
+        steps = measures["steps"].get<long>();
+        stage_s["mechanics"] = measures["mechanics_wall_s"];
     } else {
         // Thermal-only scene (mechanics and contacts come with the wear scene).
         const auto t_build = std::chrono::steady_clock::now();

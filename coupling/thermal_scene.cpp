@@ -106,8 +106,7 @@ ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body
                                   : x[i].x() * x[i].x() + x[i].y() * x[i].y() <= a * a;
             // Only the side that faces the workpiece (below the body's mid height), and
             // only elements with a beam: a rattler of the packing could not pass the heat on.
-            if (in && x[i].z() < 0.5 * body.shape.bbox_max().z() &&
-                scene.network->connected(i)) {
+            if (in && x[i].z() < 0.5 * body.shape.bbox_max().z() && scene.network->connected(i)) {
                 scene.heated.push_back(i);
                 sum_r2 += body.elements.radius[i] * body.elements.radius[i];
             }

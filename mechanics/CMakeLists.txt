@@ -2,6 +2,7 @@ add_library(abrade_mechanics
   cohesive_beams.cpp
   element_state.cpp
   integrator.cpp
+  wear_contacts.cpp
   tensile_test.cpp
   time_step.cpp
 )

@@ -58,6 +58,7 @@ class CohesiveBeams {
     const std::vector<unsigned char>& broken() const { return broken_; }
     const std::vector<double>& break_time() const { return break_time_; }
     double section_radius(Index k) const { return rb_[k]; }
+    double rest_length(Index k) const { return l0_[k]; }
     /// Largest axial and bending stiffness of beam k, for the time-step estimate.
     struct Stiffness {
         double axial, shear, coupling, bending, bending_far, torsion;

@@ -1,0 +1,111 @@
+#include "mechanics/wear_contacts.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace abrade::mechanics {
+
+WearContacts::WearContacts(std::vector<double> radius, const ContactParams& params, bool plane,
+                           bool friction, bool pairs, bool adhesion)
+    : radius_(std::move(radius)), p_(params), plane_(plane), friction_(friction), pairs_(pairs),
+      adhesion_(adhesion), plane_fn_(radius_.size(), 0.0) {
+    const double mean =
+        std::accumulate(radius_.begin(), radius_.end(), 0.0) / static_cast<double>(radius_.size());
+    skin_ = 0.3 * mean;
+}
+
+Index WearContacts::beam_between(Index i, Index j, const CohesiveBeams* beams) const {
+    if (!beams) return -1;
+    const core::Incidence& inc = beams->incidence();
+    for (Index p = inc.offset[i]; p < inc.offset[i + 1]; ++p) {
+        const Index k = inc.beam[p];
+        if (beams->first()[k] == j || beams->second()[k] == j) return k;
+    }
+    return -1;
+}
+
+void WearContacts::maybe_rebuild(const ElementState& s) {
+    double worst = 0.0;
+    if (x_at_build_.size() == s.x.size())
+        for (size_t i = 0; i < s.x.size(); ++i)
+            worst = std::max(worst, (s.x[i] - x_at_build_[i]).squaredNorm());
+    else
+        worst = kInf;
+    if (4.0 * worst <= skin_ * skin_) return;
+    // Skin covers the adhesion range too.
+    list_ = core::build_neighbour_list(s.x, radius_, skin_);
+    x_at_build_ = s.x;
+    ++rebuilds_;
+}
+
+void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>& third,
+                              const CohesiveBeams* beams) {
+    const Index n = s.size();
+    const double zeta = p_.damping_ratio(), k = p_.stiffness;
+    if (pairs_) maybe_rebuild(s);
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+        Vec3 f = Vec3::Zero();
+        const double ri = radius_[i];
+        plane_fn_[i] = 0.0;
+        if (plane_) {
+            const double gap = s.x[i].z() - ri;
+            double fn = 0.0;
+            if (gap < 0) {
+                const double c = 2.0 * zeta * std::sqrt(k * s.mass[i]);
+                fn = std::max(0.0, -k * gap - c * s.v[i].z());
+            }
+            if (adhesion_ && third[i] && gap < p_.adhesion_range * ri)
+                f.z() -= p_.adhesion_plane * k * ri;
+            f.z() += fn;
+            plane_fn_[i] = fn;
+            if (friction_ && fn > 0)
+                f += (third[i] ? p_.friction_third : p_.friction) * fn * p_.sliding_direction;
+        }
+        if (pairs_) {
+            for (const Index j : list_.row(i)) {
+                const double rj = radius_[j];
+                const Vec3 d = s.x[j] - s.x[i];
+                const double dist = d.norm();
+                const double r_eff = ri * rj / (ri + rj);
+                // A pair whose beam broke touches at its packed distance when that was
+                // shorter than R_i + R_j: the packing's small overlaps are not stored
+                // energy, and must not kick the pair apart when the beam goes.
+                double reach = ri + rj;
+                if (dist - reach >= p_.adhesion_range * r_eff) continue;
+                const Index beam = beam_between(i, j, beams);
+                if (beam >= 0) {
+                    if (!beams->broken()[beam]) continue;
+                    reach = std::min(reach, beams->rest_length(beam));
+                }
+                const double gap = dist - reach;
+                const bool sticky = adhesion_ && (third[i] || third[j]);
+                if (gap >= 0 && !(sticky && gap < p_.adhesion_range * r_eff)) continue;
+                const Vec3 nij = d / dist; // from i to j
+                if (gap < 0) {
+                    const double m = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
+                    const double vn = (s.v[j] - s.v[i]).dot(nij); // > 0 separating
+                    const double fn = std::max(0.0, -k * gap - 2.0 * zeta * std::sqrt(k * m) * vn);
+                    f -= fn * nij;
+                    // Low friction between elements where a third-body element takes part.
+                    if (third[i] || third[j]) {
+                        const Vec3 vt = (s.v[j] - s.v[i]) - vn * nij;
+                        const double vt_norm = vt.norm();
+                        if (vt_norm > 0) f += p_.friction_third * fn * vt / std::max(vt_norm, 1e-6);
+                    }
+                }
+                if (sticky && gap < p_.adhesion_range * r_eff) f += p_.adhesion * k * r_eff * nij;
+            }
+        }
+        s.f[i] += f;
+    }
+}
+
+Index WearContacts::touching() const {
+    Index count = 0;
+    for (const double fn : plane_fn_)
+        if (fn > 0) ++count;
+    return count;
+}
+
+} // namespace abrade::mechanics

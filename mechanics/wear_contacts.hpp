@@ -1,0 +1,44 @@
+#pragma once
+// Contacts of the wear scene: every element against the workpiece plane z = 0,
+// and element pairs not joined by an intact beam, found by a neighbour list
+// rebuilt only when some element has moved more than half the skin. Forces are
+// gathered per element over its own full neighbour row (fixed order: the result
+// does not depend on the thread count).
+#include "core/incidence.hpp"
+#include "core/neighbour_grid.hpp"
+#include "mechanics/cohesive_beams.hpp"
+#include "mechanics/contact_laws.hpp"
+
+#include <vector>
+
+namespace abrade::mechanics {
+
+class WearContacts {
+  public:
+    WearContacts(std::vector<double> radius, const ContactParams& params, bool plane, bool friction,
+                 bool pairs, bool adhesion);
+    /// Adds contact forces into s.f (and torques, none for these central laws).
+    /// third: 1 for third-body elements. beams: to skip bonded pairs (may be null).
+    void add_forces(ElementState& s, const std::vector<unsigned char>& third,
+                    const CohesiveBeams* beams);
+    /// Normal force of each element on the workpiece at the last add_forces (N).
+    const std::vector<double>& plane_normal_force() const { return plane_fn_; }
+    Index touching() const;
+    long rebuilds() const { return rebuilds_; }
+
+  private:
+    /// The beam joining i and j (intact or broken), or -1.
+    Index beam_between(Index i, Index j, const CohesiveBeams* beams) const;
+    void maybe_rebuild(const ElementState& s);
+
+    std::vector<double> radius_;
+    ContactParams p_;
+    bool plane_, friction_, pairs_, adhesion_;
+    std::vector<double> plane_fn_;
+    core::NeighbourList list_;
+    std::vector<Vec3> x_at_build_;
+    double skin_ = 0.0;
+    long rebuilds_ = 0;
+};
+
+} // namespace abrade::mechanics
