@@ -1,4 +1,4 @@
-add_library(abrade_coupling run_case.cpp thermal_scene.cpp wear_scene.cpp)
+add_library(abrade_coupling fit_key.cpp run_case.cpp thermal_scene.cpp wear_scene.cpp)
 target_link_libraries(abrade_coupling PUBLIC abrade_core abrade_viz abrade_mechanics abrade_thermal
                                       PRIVATE nlohmann_json::nlohmann_json)
 

@@ -2,6 +2,7 @@
 // 1 anything else.
 #include "core/case_keys.hpp"
 #include "core/errors.hpp"
+#include "coupling/fit_key.hpp"
 #include "coupling/run_case.hpp"
 
 #include <CLI/CLI.hpp>
@@ -28,6 +29,21 @@ int main(int argc, char** argv) {
     auto* keys = app.add_subcommand("keys", "List every case-file key with type, unit and doc");
     keys->add_flag("--markdown", markdown, "Print a Markdown table");
 
+    abrade::coupling::FitOptions fit;
+    auto* fitc = app.add_subcommand(
+        "fit", "Fit one key so that a summary measure reaches a target (bisection, log scale)");
+    fitc->add_option("case", fit.run.case_file, "Case file (TOML)")->required();
+    fitc->add_option("--key", fit.key, "Key to fit, e.g. micro.failure_stress")->required();
+    fitc->add_option("--measure", fit.measure, "summary.json measure, e.g. wear_volume_mm3")
+        ->required();
+    fitc->add_option("--target", fit.target, "Target value of the measure")->required();
+    fitc->add_option("--low", fit.low, "Lower end of the bracket")->required();
+    fitc->add_option("--high", fit.high, "Upper end of the bracket")->required();
+    fitc->add_option("--rel-tol", fit.rel_tol, "Stop within this relative error (0.02)");
+    fitc->add_option("--max-runs", fit.max_runs, "At most this many runs (12)");
+    fitc->add_option("-o,--output", fit.run.output_dir, "Folder for the runs and fit.json");
+    fitc->add_option("--set", fit.run.overrides, "Override a key (repeatable)");
+
     CLI11_PARSE(app, argc, argv);
     try {
         if (*run) {
@@ -36,6 +52,11 @@ int main(int argc, char** argv) {
         } else if (*check) {
             abrade::coupling::check_case(opt);
             std::cout << opt.case_file.string() << ": ok\n";
+        } else if (*fitc) {
+            fit.run.quiet = true;
+            const auto r = abrade::coupling::fit_key(fit);
+            std::cout << fit.key << " = " << r.value << " gives " << fit.measure << " = "
+                      << r.measure << " (target " << fit.target << ", " << r.runs << " runs)\n";
         } else if (*keys) {
             std::cout << abrade::core::describe_keys(markdown);
         }
