@@ -52,15 +52,12 @@ FitResult fit_key(const FitOptions& o) {
         const double f = evaluate(mid);
         ((f > 0) == rising ? hi : lo) = mid;
     }
-    std::ofstream(root / "fit.json") << nlohmann::json{{"key", o.key},
-                                                       {"measure", o.measure},
-                                                       {"target", o.target},
-                                                       {"value", best.value},
-                                                       {"reached", best.measure},
-                                                       {"runs", best.runs},
-                                                       {"history", history}}
-                                            .dump(2)
-                                     << "\n";
+    std::ofstream(root / "fit.json")
+        << nlohmann::json{{"key", o.key},        {"measure", o.measure},    {"target", o.target},
+                          {"value", best.value}, {"reached", best.measure}, {"runs", best.runs},
+                          {"history", history}}
+               .dump(2)
+        << "\n";
     return best;
 }
 

@@ -10,9 +10,9 @@
 namespace abrade::coupling {
 
 struct FitOptions {
-    RunOptions run;         ///< the case; output_dir holds one folder per evaluation
-    std::string key;        ///< e.g. micro.failure_stress
-    std::string measure;    ///< e.g. wear_volume_mm3
+    RunOptions run;      ///< the case; output_dir holds one folder per evaluation
+    std::string key;     ///< e.g. micro.failure_stress
+    std::string measure; ///< e.g. wear_volume_mm3
     double target = 0.0;
     double low = 0.0, high = 0.0;
     double rel_tol = 0.02;

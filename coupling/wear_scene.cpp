@@ -280,18 +280,21 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
         for (Index k = 0; k < beams->size(); ++k) {
             if (!beams->broken()[k]) continue;
             const Index a = beams->first()[k], b = beams->second()[k];
-            heights.push_back(0.5 * (body.elements.position[a].z() + body.elements.position[b].z()));
+            heights.push_back(0.5 *
+                              (body.elements.position[a].z() + body.elements.position[b].z()));
             if (!third[a] && !third[b]) ++cracks;
         }
     std::sort(heights.begin(), heights.end());
     auto quantile = [&](double q) {
-        return heights.empty() ? 0.0
-                               : 1e6 * heights[static_cast<size_t>(q * static_cast<double>(heights.size() - 1))];
+        return heights.empty()
+                   ? 0.0
+                   : 1e6 *
+                         heights[static_cast<size_t>(q * static_cast<double>(heights.size() - 1))];
     };
 
     nlohmann::json m;
-    m["broken_beam_height_um"] = {{"median", quantile(0.5)}, {"p90", quantile(0.9)},
-                                  {"max", quantile(1.0)}};
+    m["broken_beam_height_um"] = {
+        {"median", quantile(0.5)}, {"p90", quantile(0.9)}, {"max", quantile(1.0)}};
     m["cracks_in_grain"] = cracks;
     m["dt_s"] = dt;
     m["dt_critical_estimate_s"] = crit.dt;

@@ -2,10 +2,14 @@
 
 #include "viz/h5_handle.hpp"
 
+#include <unistd.h>
+
 namespace abrade::viz {
 
 void save_body(const core::Body& body, const std::filesystem::path& file) {
-    const auto tmp = file.string() + ".tmp";
+    // A temporary name of this process's own, then an atomic rename: runs that share
+    // a body file never see half of one.
+    const auto tmp = file.string() + ".tmp" + std::to_string(getpid());
     {
         const H5Handle f = h5::create_file(tmp);
         const auto& e = body.elements;

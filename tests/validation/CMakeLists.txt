@@ -5,3 +5,6 @@ add_dependencies(validation_body abrade)
 abrade_test(validation_thermal validation SOURCES test_paper_thermal.cpp
             LIBS abrade_thermal nlohmann_json::nlohmann_json TIMEOUT 900)
 add_dependencies(validation_thermal abrade)
+abrade_test(validation_wear validation SOURCES test_paper_wear.cpp
+            LIBS nlohmann_json::nlohmann_json TIMEOUT 900)
+add_dependencies(validation_wear abrade)
