@@ -5,6 +5,7 @@
 #include <toml.hpp>
 
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -98,6 +99,7 @@ struct Converter {
         fail(line_of(v), "expected a number (" + spec.unit + "), got a " + type_name(v));
     }
     void check_range(double x, int line) const {
+        if (spec.allow_infinite && x == std::numeric_limits<double>::infinity()) return;
         if (!std::isfinite(x)) fail(line, "expected a finite number");
         const bool low = spec.min_exclusive ? x <= spec.min : x < spec.min;
         const bool high = spec.max_exclusive ? x >= spec.max : x > spec.max;

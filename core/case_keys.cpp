@@ -92,9 +92,17 @@ std::vector<KeySpec> make_keys() {
         "(cohesive beams), failure (von Mises), plane_contact (workpiece), friction "
         "(Tangential Friction), pair_contact (elements not bonded), adhesion (third body), "
         "load (pressure surface), two_zone (the paper's zones). Heat: conduction, flux, "
-        "convection.")
-        .choices = {"adhesion", "beams",    "conduction", "convection", "failure",     "flux",
-                    "friction", "load", "pair_contact", "plane_contact", "two_zone"};
+        "convection, contact_flux (flux density over the elements touching the workpiece), "
+        "friction_heating (friction power into them). Coupling: temperature_stiffness "
+        "(E_mu follows E(T)), temperature_strength (sigma_f follows its table).")
+        .choices = {"adhesion",     "beams",
+                    "conduction",   "contact_flux",
+                    "convection",   "failure",
+                    "flux",         "friction",
+                    "friction_heating", "load",
+                    "pair_contact", "plane_contact",
+                    "temperature_stiffness", "temperature_strength",
+                    "two_zone"};
 
     // [material]: macro properties, linear between the points
     add("material.temperatures", T::RealList, "degC", "[20.0, 200.0, 650.0]",
@@ -103,6 +111,8 @@ std::vector<KeySpec> make_keys() {
                  "Thermal conductivity K at material.temperatures."));
     positive(add("material.heat_capacity", T::RealList, "J/kgK", "[780.0, 1046.0, 1225.0]",
                  "Specific heat capacity c_p at material.temperatures."));
+    positive(add("material.youngs_modulus", T::RealList, "Pa", "[385e9, 370e9, 343e9]",
+                 "Macro Young's modulus at material.temperatures (temperature_stiffness)."));
     positive(add("material.density", T::Real, "kg/m3", "3900.0",
                  "Real density (heat capacity); never the micro density of mass scaling."));
 
@@ -127,6 +137,16 @@ std::vector<KeySpec> make_keys() {
     add("thermal.ambient_temperature", T::Real, "degC", "20.0", "Ambient temperature.");
     add("thermal.convective_parts", T::StringList, "-", "[]",
         "Boundary parts that convect; empty: the curved parts (sphere, rim, side).");
+    range(add("thermal.contact_flux", T::Real, "W/m2", "384.3e6",
+              "contact_flux: flux density over each touching element's pi R^2."),
+          0, kBig);
+    range(add("thermal.heat_partition", T::Real, "-", "0.48",
+              "friction_heating: R_w, the share of the friction power that goes to the "
+              "workpiece."),
+          0, 1);
+    range(add("thermal.macro_friction", T::Real, "-", "0.23",
+              "friction_heating: mu of the tribometer (not mu_mu)."),
+          0, 10);
     positive(add("thermal.rtol", T::Real, "-", "1e-5", "CVODE relative tolerance."));
     positive(add("thermal.atol", T::Real, "K", "1e-3", "CVODE absolute tolerance."));
 
@@ -140,6 +160,13 @@ std::vector<KeySpec> make_keys() {
     positive(add("micro.failure_stress", T::Real, "Pa", "1e9", "sigma_f_mu."));
     positive(add("micro.failure_constant", T::Real, "-", "1.0",
                  "C: beams break when sigma_vm > C sigma_f_mu (WFA 1, SG 2.2)."));
+    add("micro.failure_stress_temperatures", T::RealList, "degC", "[20.0, 650.0]",
+        "temperature_strength: temperatures of the sigma_f table (increasing).");
+    auto& sf = add("micro.failure_stress_values", T::RealList, "Pa", "[1e9, 1e9]",
+                   "temperature_strength: sigma_f at those temperatures; inf = unbreakable. "
+                   "Linear between points, held outside; C still multiplies it.");
+    positive(sf);
+    sf.allow_infinite = true;
     positive(add("micro.total_mass", T::Real, "kg", "10.0",
                  "Mass scaling: the micro density makes the body weigh this much."));
 
@@ -166,6 +193,12 @@ std::vector<KeySpec> make_keys() {
     positive(add("load.pressure_radius", T::Real, "m", "",
                  "R_ps: F = p_r pi R_ps^2 (default: the radius of the body's flat top)."));
     positive(add("workpiece.speed", T::Real, "m/s", "30.0", "Sliding speed s (along +x)."));
+
+    // [coupling]
+    range(add("coupling.interval", T::Integer, "-", "10",
+              "Mechanical steps per thermal (CVODE) interval; beam properties follow the "
+              "new temperatures after each."),
+          1, 1e9);
 
     // [run]
     range(add("run.t_end", T::Real, "s", "0.0", "Simulated time."), 0, kBig);

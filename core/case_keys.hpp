@@ -20,6 +20,7 @@ struct KeySpec {
     bool min_exclusive = false;
     bool max_exclusive = false;
     std::vector<std::string> choices; ///< for strings and string lists; empty = any
+    bool allow_infinite = false;      ///< numbers may be +inf (TOML `inf`)
 };
 
 /// The whole table, sorted by path.

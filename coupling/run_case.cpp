@@ -68,12 +68,7 @@ Prepared prepare(const RunOptions& o) {
         c.fail("effects.list", "an effect is listed twice");
     check_thermal_keys(c, p.shape, effects);
     check_wear_keys(c, p.shape, effects);
-    const bool mech = std::any_of(effects.begin(), effects.end(), is_mechanical);
-    const bool heat = std::any_of(effects.begin(), effects.end(),
-                                  [](const std::string& e) { return !is_mechanical(e); });
-    if (mech && heat)
-        c.fail("effects.list", "coupled thermo-mechanical scenes come with issue 6; list "
-                               "mechanical or thermal effects, not both");
+
     fs::path out = results_dir(o, c);
     check_writable(out);
     return {std::move(c), p, std::move(out), std::move(effects)};

@@ -132,10 +132,12 @@ ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body
     return scene;
 }
 
-double isotherm_height(const core::Body& body, const std::vector<double>& t, double level) {
+double isotherm_height(const core::Body& body, const std::vector<double>& t, double level,
+                       const std::vector<unsigned char>* broken) {
     double top = 0.0;
     const auto& x = body.elements.position;
     for (Index k = 0; k < body.beams.size(); ++k) {
+        if (broken && (*broken)[k]) continue;
         const Index a = body.beams.i[k], b = body.beams.j[k];
         const double ta = t[a], tb = t[b];
         if ((ta >= level) == (tb >= level)) {

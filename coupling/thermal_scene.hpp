@@ -27,9 +27,9 @@ ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body
 void check_thermal_keys(const core::CaseFile& c, const core::Shape& shape,
                         const std::vector<std::string>& effects);
 
-/// Highest point of the isotherm T = level, interpolated along the beams whose ends
-/// straddle it (0 when no element reaches it).
+/// Highest point of the isotherm T = level, interpolated along the intact beams whose
+/// ends straddle it (0 when no element reaches it); reference positions.
 double isotherm_height(const core::Body& body, const std::vector<double>& temperature,
-                       double level);
+                       double level, const std::vector<unsigned char>* broken = nullptr);
 
 } // namespace abrade::coupling

@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/progress.hpp"
+#include "coupling/thermal_scene.hpp"
 #include "mechanics/integrator.hpp"
 #include "mechanics/time_step.hpp"
 #include "mechanics/wear_contacts.hpp"
@@ -25,7 +26,9 @@ using namespace mechanics;
 
 bool is_mechanical(const std::string& e) {
     return e == "beams" || e == "failure" || e == "plane_contact" || e == "friction" ||
-           e == "pair_contact" || e == "adhesion" || e == "load" || e == "two_zone";
+           e == "pair_contact" || e == "adhesion" || e == "load" || e == "two_zone" ||
+           e == "temperature_stiffness" || e == "temperature_strength" ||
+           e == "contact_flux" || e == "friction_heating";
 }
 
 void check_wear_keys(const core::CaseFile& c, const core::Shape& shape,
@@ -39,6 +42,31 @@ void check_wear_keys(const core::CaseFile& c, const core::Shape& shape,
     need("two_zone", "beams", "zones set beam properties");
     need("friction", "plane_contact", "friction acts on elements touching the workpiece");
     need("adhesion", "pair_contact", "adhesion acts between elements in contact");
+    need("temperature_stiffness", "beams", "it sets the beams' E_mu");
+    need("temperature_strength", "failure", "it sets the beams' strength");
+    need("temperature_stiffness", "conduction", "it needs the elements' temperatures");
+    need("temperature_strength", "conduction", "it needs the elements' temperatures");
+    need("contact_flux", "plane_contact", "heat enters where elements touch the workpiece");
+    need("friction_heating", "plane_contact", "friction power comes from the contact forces");
+    need("contact_flux", "conduction", "heat has nowhere to go");
+    need("friction_heating", "conduction", "heat has nowhere to go");
+    for (const char* e : {"temperature_stiffness", "temperature_strength"})
+        if (has(effects, "two_zone") && has(effects, e))
+            c.fail("effects.list", std::string("effect 'two_zone' and effect '") + e +
+                                       "' both set the beams' properties: choose one mode");
+    if (has(effects, "temperature_strength")) {
+        const auto t = c.reals("micro.failure_stress_temperatures");
+        const auto v = c.reals("micro.failure_stress_values");
+        if (t.size() != v.size())
+            c.fail("micro.failure_stress_values",
+                   "expected one value per micro.failure_stress_temperatures entry");
+        for (size_t k = 1; k < t.size(); ++k)
+            if (!(t[k] > t[k - 1]))
+                c.fail("micro.failure_stress_temperatures", "temperatures must increase");
+    }
+    if (has(effects, "temperature_stiffness") &&
+        c.reals("material.youngs_modulus").size() != c.reals("material.temperatures").size())
+        c.fail("material.youngs_modulus", "expected one value per material.temperatures entry");
     if (has(effects, "two_zone") && !c.has("sets.zone_height"))
         c.fail("effects.list", "effect 'two_zone' needs sets.zone_height (the height h_iso)");
     if (has(effects, "load") && !std::isfinite(shape.top_height()))
@@ -105,6 +133,66 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
     WearContacts contacts(body.elements.radius, cp, has(effects, "plane_contact"),
                           has(effects, "friction"), has(effects, "pair_contact"),
                           has(effects, "adhesion"));
+
+    // Heat, when the scene asks for it: built on the shifted body.
+    const bool heat = has(effects, "conduction");
+    std::optional<ThermalScene> thermal;
+    std::unique_ptr<thermal::CvodeSolver> cvode;
+    if (heat) {
+        thermal.emplace(build_thermal_scene(c, body, effects));
+        if (beams) thermal->network->set_broken(beams->broken());
+        cvode = std::make_unique<thermal::CvodeSolver>(
+            *thermal->network, std::vector<double>(static_cast<size_t>(n), thermal->initial), 0.0,
+            thermal->cvode);
+    }
+    const long interval = c.integer("coupling.interval");
+    // Temperature to beam properties (MODEL.md section 4, continuous mode).
+    const std::vector<double> e_table_t = [&] {
+        std::vector<double> t;
+        for (const double x : c.reals("material.temperatures")) t.push_back(x + kZeroCelsius);
+        return t;
+    }();
+    std::optional<thermal::PropertyTable> e_macro, sigma_table;
+    if (has(effects, "temperature_stiffness"))
+        e_macro.emplace(e_table_t, c.reals("material.youngs_modulus"));
+    if (has(effects, "temperature_strength")) {
+        std::vector<double> t;
+        for (const double x : c.reals("micro.failure_stress_temperatures")) t.push_back(x + kZeroCelsius);
+        sigma_table.emplace(t, c.reals("micro.failure_stress_values"));
+    }
+    const double e_room = c.real("micro.youngs_modulus");
+    const double constant_c = c.real("micro.failure_constant");
+    auto update_beams = [&] {
+        if (!beams || !cvode || (!e_macro && !sigma_table)) return;
+        const auto& temp = cvode->temperatures();
+        for (Index k = 0; k < beams->size(); ++k) {
+            const double tk = 0.5 * (temp[beams->first()[k]] + temp[beams->second()[k]]);
+            if (e_macro) beams->set_youngs_modulus(k, e_room * (*e_macro)(tk) / (*e_macro)(e_table_t.front()));
+            if (sigma_table) {
+                const double sf = (*sigma_table)(tk);
+                beams->set_strength(k, std::isfinite(sf) ? constant_c * sf : kInf);
+            }
+        }
+    };
+    // Heat input of one coupling interval from the contacts at its start.
+    const bool contact_flux = has(effects, "contact_flux");
+    const bool friction_heat = has(effects, "friction_heating");
+    std::vector<double> power(static_cast<size_t>(n), 0.0);
+    auto heat_input = [&] {
+        if (!contact_flux && !friction_heat) return;
+        const auto& fn = contacts.plane_normal_force();
+        const double q = c.real("thermal.contact_flux");
+        const double share = (1.0 - c.real("thermal.heat_partition")) *
+                             c.real("thermal.macro_friction") * c.real("workpiece.speed");
+        for (Index i = 0; i < n; ++i) {
+            power[i] = 0.0;
+            if (fn[i] <= 0) continue;
+            const double r = body.elements.radius[i];
+            if (contact_flux) power[i] += q * kPi * r * r;
+            if (friction_heat) power[i] += share * fn[i];
+        }
+        thermal->network->set_power(power);
+    };
 
     // Load on the pressure surface, shared equally; those elements are held in x, y
     // and rotation (the rigid wheel).
@@ -182,7 +270,9 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
     Index third_count = 0, broken = 0;
     std::ofstream series(out / "series.csv");
     series << "time_s,wear_volume_mm3,wear_height_um,third_body_count,broken_beams,"
-              "touching_elements,kinetic_energy_J\n";
+              "touching_elements,kinetic_energy_J"
+           << (cvode ? ",peak_temperature_C,isotherm_200C_height_um" : "") << "\n";
+    double peak = thermal ? thermal->initial : 0.0;
     series.precision(10);
     const bool sphere_based = body.shape.kind == core::ShapeKind::HalfSphere ||
                               body.shape.kind == core::ShapeKind::Cap ||
@@ -192,11 +282,22 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
     };
     auto output = [&](double t) {
         series << t << "," << wear_volume * 1e9 << "," << 1e6 * wear_height() << "," << third_count
-               << "," << broken << "," << contacts.touching() << "," << s.kinetic_energy() << "\n";
+               << "," << broken << "," << contacts.touching() << "," << s.kinetic_energy();
+        if (cvode) {
+            const auto& temp = cvode->temperatures();
+            const double now = *std::max_element(temp.begin(), temp.end());
+            peak = std::max(peak, now);
+            series << "," << now - kZeroCelsius << ","
+                   << 1e6 * isotherm_height(body, temp, 200.0 + kZeroCelsius, beams ? &beams->broken() : nullptr);
+        }
+        series << "\n";
         if (vtk) vtk->write(t, body, fields, s.x);
     };
     forces();
+    heat_input();
+    update_beams();
     output(0.0);
+    double thermal_s = 0.0;
     core::Progress progress("wear", quiet);
     long next_out = 1;
     const auto t_loop = std::chrono::steady_clock::now();
@@ -225,12 +326,22 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
                 }
             }
         }
+        // Staggered coupling: CVODE over the interval with the interval's heat input,
+        // then the beams take the new temperatures.
+        if (cvode && (step % interval == 0 || step == n_steps)) {
+            const auto t0 = std::chrono::steady_clock::now();
+            cvode->advance(t);
+            heat_input();
+            cvode->reinit(); // the sources jumped: restart the BDF history
+            update_beams();
+            thermal_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
         // Guards: every step a cheap finiteness check of the kinetic energy; the
         // energy balance against the work of the load every 50 steps.
-        double power = 0.0;
+        double load_power = 0.0;
         for (Index i = 0; i < n; ++i)
-            power += load[i].dot(s.v[i]);
-        work += dt * std::abs(power);
+            load_power += load[i].dot(s.v[i]);
+        work += dt * std::abs(load_power);
         if (step % 50 == 0 || step == n_steps) {
             const double ke = s.kinetic_energy();
             Index worst = 0;
@@ -296,6 +407,20 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
     m["broken_beam_height_um"] = {
         {"median", quantile(0.5)}, {"p90", quantile(0.9)}, {"max", quantile(1.0)}};
     m["cracks_in_grain"] = cracks;
+    if (cvode) {
+        m["peak_temperature_C"] = peak - kZeroCelsius;
+        m["isotherm_200C_height_um"] =
+            1e6 * isotherm_height(body, cvode->temperatures(), 200.0 + kZeroCelsius,
+                           beams ? &beams->broken() : nullptr);
+        m["thermal_wall_s"] = thermal_s;
+        m["coupling_interval_steps"] = interval;
+        const auto st = cvode->stats();
+        m["cvode"] = {{"steps", st.steps},
+                      {"rhs_evals", st.rhs_evals},
+                      {"linear_iterations", st.linear_iterations},
+                      {"error_test_failures", st.error_test_failures},
+                      {"nonlinear_failures", st.nonlinear_failures}};
+    }
     m["dt_s"] = dt;
     m["dt_critical_estimate_s"] = crit.dt;
     m["steps"] = n_steps;
@@ -310,9 +435,11 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
     m["contact_rebuilds"] = contacts.rebuilds();
     const double loop_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_loop).count();
-    m["mechanics_wall_s"] = loop_s;
+    m["mechanics_wall_s"] = loop_s - thermal_s;
     m["element_steps_per_s"] =
-        loop_s > 0 ? static_cast<double>(n) * static_cast<double>(n_steps) / loop_s : 0.0;
+        loop_s > thermal_s
+            ? static_cast<double>(n) * static_cast<double>(n_steps) / (loop_s - thermal_s)
+            : 0.0;
     m["wear_setup_wall_s"] = std::chrono::duration<double>(t_loop - t_start).count();
     return m;
 }

@@ -2,9 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace abrade::thermal {
+
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+}
 
 PropertyTable::PropertyTable(std::vector<double> temperatures, std::vector<double> values)
     : t_(std::move(temperatures)), v_(std::move(values)) {
@@ -12,8 +17,9 @@ PropertyTable::PropertyTable(std::vector<double> temperatures, std::vector<doubl
     if (t_.size() != v_.size())
         throw std::invalid_argument("a property table needs as many values as temperatures");
     for (std::size_t k = 0; k < t_.size(); ++k) {
-        if (!std::isfinite(t_[k]) || !std::isfinite(v_[k]))
-            throw std::invalid_argument("a property table holds only finite numbers");
+        if (!std::isfinite(t_[k]) || std::isnan(v_[k]) || v_[k] == -kInfinity)
+            throw std::invalid_argument("a property table holds finite temperatures and finite "
+                                        "or +inf values");
         if (k > 0 && !(t_[k] > t_[k - 1]))
             throw std::invalid_argument("the temperatures of a property table must increase");
     }
@@ -29,6 +35,10 @@ double PropertyTable::operator()(double temperature) const {
     if (t_.size() == 1 || temperature <= t_.front()) return v_.front();
     if (temperature >= t_.back()) return v_.back();
     const std::size_t k = segment(temperature);
+    if (temperature == t_[k]) return v_[k];
+    // A segment with an infinite end is infinite inside (a strength table can make a
+    // range unbreakable and step to a finite value at a point).
+    if (std::isinf(v_[k]) || std::isinf(v_[k + 1])) return kInfinity;
     const double w = (temperature - t_[k]) / (t_[k + 1] - t_[k]);
     return v_[k] + w * (v_[k + 1] - v_[k]);
 }

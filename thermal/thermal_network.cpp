@@ -50,15 +50,21 @@ void ThermalNetwork::rhs(const double* t, double* rate) const {
             continue;
         }
         double q = 0.0;
+        int conducting = 0;
         for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
             const Index k = inc_.beam[p];
             if (!broken_.empty() && broken_[k]) continue;
             const Index other = i_[k] == e ? j_[k] : i_[k];
             q += conductance(k, t[e], t[other]) * (t[other] - t[e]);
+            ++conducting;
         }
-        if (!flux_area_.empty()) q += q_ * flux_area_[e];
+        // Heat enters only elements that can pass it on: a torn-off element (or a
+        // rattler) takes no flux, else it would heat without bound.
+        if (conducting > 0) {
+            if (!flux_area_.empty()) q += q_ * flux_area_[e];
+            if (!power_.empty()) q += power_[e];
+        }
         if (!convection_area_.empty()) q -= h_ * convection_area_[e] * (t[e] - ambient_);
-        if (!power_.empty()) q += power_[e];
         rate[e] = q / capacity(e, t[e]);
     }
 }
@@ -104,9 +110,11 @@ double ThermalNetwork::boundary_power(const double* t) const {
     double p = 0.0;
     for (Index e = 0; e < size(); ++e) {
         if (fixed_[e]) continue;
-        if (!flux_area_.empty()) p += q_ * flux_area_[e];
+        if (connected(e)) {
+            if (!flux_area_.empty()) p += q_ * flux_area_[e];
+            if (!power_.empty()) p += power_[e];
+        }
         if (!convection_area_.empty()) p -= h_ * convection_area_[e] * (t[e] - ambient_);
-        if (!power_.empty()) p += power_[e];
     }
     return p;
 }

@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 using abrade::thermal::PropertyTable;
+
+static double kInf() { return std::numeric_limits<double>::infinity(); }
 
 namespace {
 // Alumina conductivity, Table 2 of the paper (20, 200, 650 C in K).
@@ -41,4 +45,14 @@ TEST(PropertyTable, RefusesBadTables) {
     EXPECT_THROW(PropertyTable({400.0, 300.0}, {1.0, 2.0}), std::invalid_argument);
     EXPECT_THROW(PropertyTable({300.0, 400.0}, {1.0}), std::invalid_argument);
     EXPECT_THROW(PropertyTable({}, {}), std::invalid_argument);
+}
+
+TEST(PropertyTable, InfiniteValuesStepAtAPoint) {
+    // A strength table: unbreakable below 200 C, 1 GPa from 200 C on.
+    const PropertyTable s({293.15, 473.05, 473.15, 923.15}, {kInf(), kInf(), 1e9, 1e9});
+    EXPECT_TRUE(std::isinf(s(300.0)));
+    EXPECT_TRUE(std::isinf(s(473.1)));
+    EXPECT_DOUBLE_EQ(s(473.15), 1e9);
+    EXPECT_DOUBLE_EQ(s(600.0), 1e9);
+    EXPECT_THROW(PropertyTable({300.0}, {std::nan("")}), std::invalid_argument);
 }

@@ -46,9 +46,10 @@ const ThermalCalibration& calibration() {
         calibrate_thermal_radius({bar(1), bar(2), bar(3)}, constant_alumina(), 37.0);
     return c;
 }
-double calibrated_ratio() {
-    return calibration().ratio;
-}
+// The published value (default of thermal.radius_ratio); the bar test checks that the
+// calibration still gives it, so the other tests need not calibrate again.
+constexpr double kPublishedRatio = 0.9217;
+double calibrated_ratio() { return kPublishedRatio; }
 } // namespace
 
 TEST(HeatClosedForm, SteadyBarLinearProfileAndFlux) {
@@ -61,6 +62,7 @@ TEST(HeatClosedForm, SteadyBarLinearProfileAndFlux) {
         EXPECT_LT(r.profile_deviation, 0.02);
     }
     EXPECT_NEAR(c.mean_conductivity, 37.0, 0.02 * 37.0);
+    EXPECT_NEAR(c.ratio, kPublishedRatio, 0.002) << "update thermal.radius_ratio and the README";
     // An independent, longer packing: the scatter between packings of this size is a
     // few per cent (README); this guards against gross errors only.
     const ConductionResult other =
