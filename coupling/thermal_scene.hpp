@@ -29,7 +29,7 @@ void check_thermal_keys(const core::CaseFile& c, const core::Shape& shape,
 
 /// Highest point of the isotherm T = level, interpolated along the intact beams whose
 /// ends straddle it (0 when no element reaches it); reference positions.
-double isotherm_height(const core::Body& body, const std::vector<double>& temperature,
-                       double level, const std::vector<unsigned char>* broken = nullptr);
+double isotherm_height(const core::Body& body, const std::vector<double>& temperature, double level,
+                       const std::vector<unsigned char>* broken = nullptr);
 
 } // namespace abrade::coupling

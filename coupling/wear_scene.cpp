@@ -27,8 +27,8 @@ using namespace mechanics;
 bool is_mechanical(const std::string& e) {
     return e == "beams" || e == "failure" || e == "plane_contact" || e == "friction" ||
            e == "pair_contact" || e == "adhesion" || e == "load" || e == "two_zone" ||
-           e == "temperature_stiffness" || e == "temperature_strength" ||
-           e == "contact_flux" || e == "friction_heating";
+           e == "temperature_stiffness" || e == "temperature_strength" || e == "contact_flux" ||
+           e == "friction_heating";
 }
 
 void check_wear_keys(const core::CaseFile& c, const core::Shape& shape,
@@ -149,7 +149,8 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
     // Temperature to beam properties (MODEL.md section 4, continuous mode).
     const std::vector<double> e_table_t = [&] {
         std::vector<double> t;
-        for (const double x : c.reals("material.temperatures")) t.push_back(x + kZeroCelsius);
+        for (const double x : c.reals("material.temperatures"))
+            t.push_back(x + kZeroCelsius);
         return t;
     }();
     std::optional<thermal::PropertyTable> e_macro, sigma_table;
@@ -157,7 +158,8 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
         e_macro.emplace(e_table_t, c.reals("material.youngs_modulus"));
     if (has(effects, "temperature_strength")) {
         std::vector<double> t;
-        for (const double x : c.reals("micro.failure_stress_temperatures")) t.push_back(x + kZeroCelsius);
+        for (const double x : c.reals("micro.failure_stress_temperatures"))
+            t.push_back(x + kZeroCelsius);
         sigma_table.emplace(t, c.reals("micro.failure_stress_values"));
     }
     const double e_room = c.real("micro.youngs_modulus");
@@ -167,7 +169,9 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
         const auto& temp = cvode->temperatures();
         for (Index k = 0; k < beams->size(); ++k) {
             const double tk = 0.5 * (temp[beams->first()[k]] + temp[beams->second()[k]]);
-            if (e_macro) beams->set_youngs_modulus(k, e_room * (*e_macro)(tk) / (*e_macro)(e_table_t.front()));
+            if (e_macro)
+                beams->set_youngs_modulus(k,
+                                          e_room * (*e_macro)(tk) / (*e_macro)(e_table_t.front()));
             if (sigma_table) {
                 const double sf = (*sigma_table)(tk);
                 beams->set_strength(k, std::isfinite(sf) ? constant_c * sf : kInf);
@@ -288,7 +292,8 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
             const double now = *std::max_element(temp.begin(), temp.end());
             peak = std::max(peak, now);
             series << "," << now - kZeroCelsius << ","
-                   << 1e6 * isotherm_height(body, temp, 200.0 + kZeroCelsius, beams ? &beams->broken() : nullptr);
+                   << 1e6 * isotherm_height(body, temp, 200.0 + kZeroCelsius,
+                                            beams ? &beams->broken() : nullptr);
         }
         series << "\n";
         if (vtk) vtk->write(t, body, fields, s.x);
@@ -334,7 +339,8 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
             heat_input();
             cvode->reinit(); // the sources jumped: restart the BDF history
             update_beams();
-            thermal_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            thermal_s +=
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
         // Guards: every step a cheap finiteness check of the kinetic energy; the
         // energy balance against the work of the load every 50 steps.
@@ -411,7 +417,7 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
         m["peak_temperature_C"] = peak - kZeroCelsius;
         m["isotherm_200C_height_um"] =
             1e6 * isotherm_height(body, cvode->temperatures(), 200.0 + kZeroCelsius,
-                           beams ? &beams->broken() : nullptr);
+                                  beams ? &beams->broken() : nullptr);
         m["thermal_wall_s"] = thermal_s;
         m["coupling_interval_steps"] = interval;
         const auto st = cvode->stats();

@@ -4,6 +4,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
 bash scripts/build.sh
-case_file=${1:-cases/paper/half_sphere_body.toml}
+case_file=${1:-cases/grain_coupled_wfa.toml}
 ./build/coupling/abrade run "$case_file" -o runs/main
 echo "results of $case_file are in $(pwd)/runs/main (summary.json, vtk/elements.pvd, vtk/beams.pvd)"

@@ -66,7 +66,8 @@ TEST(CaseFile, RefusesOutOfRange) {
 
 TEST(CaseFile, RefusesUnknownChoice) {
     const std::string e = error_of("[body]\nshape = \"cube\"\n");
-    EXPECT_NE(e.find("expected one of: box, cap, cylinder, disk, half_sphere, sphere"), std::string::npos)
+    EXPECT_NE(e.find("expected one of: box, cap, cylinder, disk, half_sphere, sphere"),
+              std::string::npos)
         << e;
 }
 

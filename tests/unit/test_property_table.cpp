@@ -8,7 +8,9 @@
 
 using abrade::thermal::PropertyTable;
 
-static double kInf() { return std::numeric_limits<double>::infinity(); }
+static double kInf() {
+    return std::numeric_limits<double>::infinity();
+}
 
 namespace {
 // Alumina conductivity, Table 2 of the paper (20, 200, 650 C in K).

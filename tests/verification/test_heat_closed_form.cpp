@@ -49,7 +49,9 @@ const ThermalCalibration& calibration() {
 // The published value (default of thermal.radius_ratio); the bar test checks that the
 // calibration still gives it, so the other tests need not calibrate again.
 constexpr double kPublishedRatio = 0.9217;
-double calibrated_ratio() { return kPublishedRatio; }
+double calibrated_ratio() {
+    return kPublishedRatio;
+}
 } // namespace
 
 TEST(HeatClosedForm, SteadyBarLinearProfileAndFlux) {
