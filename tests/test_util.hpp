@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace abrade::test {
 
@@ -43,9 +44,11 @@ inline void write_file(const std::filesystem::path& p, const std::string& text) 
     std::ofstream(p) << text;
 }
 
-/// A fresh, empty folder under the build's temp area, named for the test.
+/// A fresh, empty folder under the temp area, named for the test and this process
+/// (ctest runs the tests of one binary in parallel processes).
 inline std::filesystem::path temp_dir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("abrade_test_" + name);
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("abrade_test_" + name + "_" + std::to_string(getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

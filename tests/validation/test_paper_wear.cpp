@@ -68,24 +68,17 @@ void report(const char* name, const WearRun& r, double paper) {
 }
 } // namespace
 
-TEST(PaperWear, WfaVolumeWithin25PercentOfThePaper) {
+// One test for the figures of both cases, so each case runs once.
+TEST(PaperWear, WfaAndSgAgainstThePaper) {
     report("WFA", wfa(), 2.18e-4);
-    EXPECT_NEAR(wfa().summary["wear_volume_mm3"].get<double>(), 2.18e-4, 0.25 * 2.18e-4);
-}
-
-TEST(PaperWear, SgVolumeWithin25PercentOfThePaper) {
     report("SG", sg(), 1.04e-4);
-    EXPECT_NEAR(sg().summary["wear_volume_mm3"].get<double>(), 1.04e-4, 0.25 * 1.04e-4);
-}
-
-TEST(PaperWear, SgWearsLessThanWfa) {
-    EXPECT_LT(sg().summary["wear_volume_mm3"].get<double>(),
-              wfa().summary["wear_volume_mm3"].get<double>());
-}
-
-TEST(PaperWear, SlowGrowthThenFaster) {
+    const double w = wfa().summary["wear_volume_mm3"], g = sg().summary["wear_volume_mm3"];
+    EXPECT_NEAR(w, 2.18e-4, 0.25 * 2.18e-4) << "WFA volume within 25 % of the paper's model";
+    EXPECT_NEAR(g, 1.04e-4, 0.25 * 1.04e-4) << "SG volume within 25 % of the paper's model";
+    EXPECT_LT(g, w) << "SG wears less than WFA";
     for (const WearRun* r : {&wfa(), &sg()})
-        EXPECT_GT(slope(*r, 0.38e-3, 0.85e-3), slope(*r, 0.0, 0.38e-3));
+        EXPECT_GT(slope(*r, 0.38e-3, 0.85e-3), slope(*r, 0.0, 0.38e-3))
+            << "slow growth, then faster";
 }
 
 TEST(PaperWear, WhereBeamsBreakAt08And1GPa) {
