@@ -34,11 +34,13 @@ WearRun run_wear(const std::string& name, const std::string& tag, const std::str
         row >> t >> comma >> v;
         res.wear.emplace_back(t, v);
     }
+    EXPECT_GT(res.wear.size(), 10u) << "series.csv of " << name << " has too few rows";
     return res;
 }
 
 // Mean slope of the wear curve over [a, b] (mm3/s), from the series.
 double slope(const WearRun& r, double a, double b) {
+    if (r.wear.empty()) return 0.0;
     auto at = [&](double t) {
         for (size_t k = 1; k < r.wear.size(); ++k)
             if (r.wear[k].first >= t) return r.wear[k].second;
