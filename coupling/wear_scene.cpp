@@ -240,6 +240,13 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
                     3,
                     [&] { return std::span<const double>(s.v.data()->data(), 3 * s.v.size()); },
                     {}});
+    if (cvode)
+        fields.publish({"temperature",
+                        "K",
+                        core::FieldLocation::Element,
+                        1,
+                        [&] { return std::span<const double>(cvode->temperatures()); },
+                        {}});
     fields.publish({"third_body", "-", core::FieldLocation::Element, 1, {}, [&] {
                         return std::span<const unsigned char>(third);
                     }});

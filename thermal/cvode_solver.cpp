@@ -129,6 +129,7 @@ void CvodeSolver::advance(double t_out) {
 }
 
 void CvodeSolver::reinit() {
+    before_reinit_ = stats();
     impl_->check(CVodeReInit(impl_->mem.get(), time_, impl_->y.get()), "reinit");
 }
 
@@ -142,6 +143,14 @@ CvodeStats CvodeSolver::stats() const {
     CVodeGetNumErrTestFails(mem, &s.error_test_failures);
     CVodeGetNumNonlinSolvConvFails(mem, &s.nonlinear_failures);
     CVodeGetNumJtimesEvals(mem, &s.jtimes_evals);
+    const CvodeStats& b = before_reinit_;
+    s.steps += b.steps;
+    s.rhs_evals += b.rhs_evals;
+    s.linear_iterations += b.linear_iterations;
+    s.preconditioner_setups += b.preconditioner_setups;
+    s.error_test_failures += b.error_test_failures;
+    s.nonlinear_failures += b.nonlinear_failures;
+    s.jtimes_evals += b.jtimes_evals;
     return s;
 }
 

@@ -37,11 +37,13 @@ class CvodeSolver {
     void reinit();
     const std::vector<double>& temperatures() const { return t_; }
     double time() const { return time_; }
+    /// Statistics summed over every restart.
     CvodeStats stats() const;
 
   private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
+    CvodeStats before_reinit_; ///< CVodeReInit zeroes CVODE's counters; keep the sum
     std::vector<double> t_;
     double time_;
 };

@@ -8,3 +8,6 @@ add_dependencies(validation_thermal abrade)
 abrade_test(validation_wear validation SOURCES test_paper_wear.cpp
             LIBS nlohmann_json::nlohmann_json TIMEOUT 900)
 add_dependencies(validation_wear abrade)
+abrade_test(validation_bridge validation SOURCES test_bridge.cpp
+            LIBS nlohmann_json::nlohmann_json TIMEOUT 1200)
+add_dependencies(validation_bridge abrade)
