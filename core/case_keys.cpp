@@ -194,6 +194,14 @@ std::vector<KeySpec> make_keys() {
                  "R_ps: F = p_r pi R_ps^2 (default: the radius of the body's flat top)."));
     positive(add("workpiece.speed", T::Real, "m/s", "30.0", "Sliding speed s (along +x)."));
 
+    // [calibration]: targets of `abrade calibrate`
+    positive(add("calibration.youngs_modulus", T::Real, "Pa", "385e9",
+                 "Target macro Young's modulus of the virtual tensile test."));
+    range(add("calibration.poisson", T::Real, "-", "0.22", "Target macro Poisson's ratio."), 0,
+          0.5);
+    positive(add("calibration.tolerance", T::Real, "-", "0.005",
+                 "Relative tolerance on both targets."));
+
     // [coupling]
     range(add("coupling.interval", T::Integer, "-", "10",
               "Mechanical steps per thermal (CVODE) interval; beam properties follow the "

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <fstream>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -24,6 +25,14 @@ int main(int argc, char** argv) {
     auto* check = app.add_subcommand("check", "Validate a case file without running it");
     check->add_option("case", opt.case_file, "Case file (TOML)")->required();
     check->add_option("--set", opt.overrides, "Override a key (repeatable)");
+
+    auto* calib = app.add_subcommand(
+        "calibrate", "Fit r_mu and E_mu to [calibration] by the virtual tensile test");
+    calib->add_option("case", opt.case_file, "Case file (TOML) with a box or cylinder body")
+        ->required();
+    calib->add_option("-o,--output", opt.output_dir, "Results directory");
+    calib->add_option("--set", opt.overrides, "Override a key (repeatable)");
+    calib->add_flag("-q,--quiet", opt.quiet, "No progress output");
 
     bool markdown = false;
     auto* keys = app.add_subcommand("keys", "List every case-file key with type, unit and doc");
@@ -52,6 +61,9 @@ int main(int argc, char** argv) {
         } else if (*check) {
             abrade::coupling::check_case(opt);
             std::cout << opt.case_file.string() << ": ok\n";
+        } else if (*calib) {
+            const auto file = abrade::coupling::calibrate_case(opt);
+            std::cout << std::ifstream(file).rdbuf() << "written to " << file.string() << "\n";
         } else if (*fitc) {
             fit.run.quiet = true;
             const auto r = abrade::coupling::fit_key(fit);

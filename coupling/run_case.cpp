@@ -7,6 +7,7 @@
 #include "core/progress.hpp"
 #include "coupling/thermal_scene.hpp"
 #include "coupling/wear_scene.hpp"
+#include "mechanics/tensile_test.hpp"
 #include "viz/body_file.hpp"
 #include "viz/vtk_series.hpp"
 
@@ -231,6 +232,39 @@ fs::path run_case(const RunOptions& options) {
     s["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_json_atomically(s, prep.out / "summary.json");
     return prep.out;
+}
+
+fs::path calibrate_case(const RunOptions& options) {
+    Prepared prep = prepare(options);
+    const core::CaseFile& c = prep.c;
+    if (prep.packing.shape.kind != core::ShapeKind::Box &&
+        prep.packing.shape.kind != core::ShapeKind::Cylinder)
+        c.fail("body.shape", "the tensile test needs a box or a cylinder sample");
+    core::Progress progress("packing", options.quiet);
+    core::Body body = core::pack(
+        prep.packing, [&](double f, const std::string& what) { progress.update(f, what); });
+    progress.done();
+    const mechanics::BeamSection start{c.real("micro.radius_ratio"), c.real("micro.youngs_modulus"),
+                                       c.real("micro.poisson")};
+    const double e = c.real("calibration.youngs_modulus"), nu = c.real("calibration.poisson");
+    const auto t0 = std::chrono::steady_clock::now();
+    const mechanics::Calibration cal =
+        mechanics::calibrate(body, e, nu, start, c.real("calibration.tolerance"));
+    fs::create_directories(prep.out);
+    nlohmann::json j;
+    j["case"] = c.string("case.name");
+    j["n_elements"] = body.elements.size();
+    j["target_youngs_modulus_Pa"] = e;
+    j["target_poisson"] = nu;
+    j["radius_ratio"] = cal.section.radius_ratio;
+    j["youngs_modulus_Pa"] = cal.section.youngs_modulus;
+    j["micro_poisson"] = cal.section.poisson;
+    j["reached_youngs_modulus_Pa"] = cal.check.youngs_modulus;
+    j["reached_poisson"] = cal.check.poisson;
+    j["tensile_tests"] = cal.tensile_tests;
+    j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_json_atomically(j, prep.out / "calibration.json");
+    return prep.out / "calibration.json";
 }
 
 } // namespace abrade::coupling

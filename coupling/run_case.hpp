@@ -17,5 +17,8 @@ struct RunOptions {
 void check_case(const RunOptions& options);
 /// Runs the case and writes its results; returns the results directory.
 std::filesystem::path run_case(const RunOptions& options);
+/// `abrade calibrate`: the virtual tensile test on the case's body (box or cylinder),
+/// r_mu and E_mu fitted to [calibration]; writes calibration.json, returns its path.
+std::filesystem::path calibrate_case(const RunOptions& options);
 
 } // namespace abrade::coupling

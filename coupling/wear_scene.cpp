@@ -277,7 +277,7 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
         contacts.add_forces(s, third, beams.get());
     };
 
-    double wear_volume = 0.0, onset = -1.0, work = 0.0, max_height = 0.0;
+    double wear_volume = 0.0, onset = -1.0, work = 0.0, max_height = 0.0, last_energy = kInf;
     Index third_count = 0, broken = 0;
     std::ofstream series(out / "series.csv");
     series << "time_s,wear_volume_mm3,wear_height_um,third_body_count,broken_beams,"
@@ -350,12 +350,12 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
         // Guards: every step a cheap finiteness check of the kinetic energy; the
-        // energy balance against the work of the load every 50 steps.
+        // energy balance against the work of the load every 10 steps.
         double load_power = 0.0;
         for (Index i = 0; i < n; ++i)
             load_power += load[i].dot(s.v[i]);
         work += dt * std::abs(load_power);
-        if (step % 50 == 0 || step == n_steps) {
+        if (step % 10 == 0 || step == n_steps) {
             const double ke = s.kinetic_energy();
             Index worst = 0;
             for (Index i = 0; i < n; ++i) {
@@ -372,11 +372,17 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
             // Friction and contacts can only feed so much: an explicit instability grows
             // without bound, far past what the load has done.
             const double bound = 100.0 * (work + total_load * 1e-6) + 1e-9;
-            if (!std::isfinite(ke) || ke + strain > bound) {
+            // An explicit instability grows geometrically: a thousandfold rise over ten
+            // steps above a floor is not physics.
+            const double floor = 1e-3 * total_load * body.report.mean_radius + 1e-15;
+            const bool runaway = ke + strain > floor && ke + strain > 1e3 * last_energy;
+            last_energy = ke + strain;
+            if (!std::isfinite(ke) || ke + strain > bound || runaway) {
                 std::ostringstream os;
-                os << "unstable integration: mechanical energy " << ke + strain
-                   << " J exceeds 100x the work done on the body (" << work << " J) at t = " << t
-                   << " s (step " << step << ", dt " << dt << " s, critical estimate " << crit.dt
+                os << "unstable integration: mechanical energy " << ke + strain << " J ("
+                   << (runaway ? "a thousandfold rise in ten steps" : "over 100x the work done")
+                   << ", work of the load " << work << " J) at t = " << t << " s (step " << step
+                   << ", dt " << dt << " s, critical estimate " << crit.dt
                    << " s); fastest element " << worst << " at (" << s.x[worst].transpose()
                    << ") m";
                 throw NumericalError(os.str());

@@ -74,3 +74,15 @@ TEST(Commands, BodyFileIsReused) {
     ASSERT_EQ(third.exit_code, 0) << third.output;
     EXPECT_EQ(nlohmann::json::parse(read_file(out / "r3/summary.json"))["body_source"], "packed");
 }
+
+TEST(Commands, CalibrateReachesTheTargets) {
+    const fs::path out = temp_dir("calibrate");
+    const auto r =
+        run_abrade("calibrate " + (source_dir() / "cases/calibration/alumina_20C.toml").string() +
+                   " -q --set body.size=[45e-6,45e-6,45e-6] -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto j = nlohmann::json::parse(read_file(out / "calibration.json"));
+    EXPECT_NEAR(j["reached_youngs_modulus_Pa"].get<double>(), 385e9, 0.02 * 385e9);
+    EXPECT_NEAR(j["reached_poisson"].get<double>(), 0.22, 0.02 * 0.22);
+    EXPECT_GT(j["radius_ratio"].get<double>(), 0.0);
+}

@@ -1,0 +1,2 @@
+abrade_test(stability_cases stability SOURCES test_unstable_step.cpp)
+add_dependencies(stability_cases abrade)
