@@ -192,12 +192,7 @@ fs::path run_case(const RunOptions& options) {
         measures["energy_in_J"] = energy_in;
         measures["enthalpy_J"] =
             scene.network->enthalpy(cvode.temperatures().data(), scene.initial);
-        measures["cvode"] = {{"steps", st.steps},
-                             {"rhs_evals", st.rhs_evals},
-                             {"linear_iterations", st.linear_iterations},
-                             {"preconditioner_setups", st.preconditioner_setups},
-                             {"error_test_failures", st.error_test_failures},
-                             {"nonlinear_failures", st.nonlinear_failures}};
+        measures["cvode"] = to_json(st);
     }
 
     const auto& r = body.report;

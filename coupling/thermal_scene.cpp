@@ -132,6 +132,15 @@ ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body
     return scene;
 }
 
+nlohmann::json to_json(const thermal::CvodeStats& st) {
+    return {{"steps", st.steps},
+            {"rhs_evals", st.rhs_evals},
+            {"linear_iterations", st.linear_iterations},
+            {"preconditioner_setups", st.preconditioner_setups},
+            {"error_test_failures", st.error_test_failures},
+            {"nonlinear_failures", st.nonlinear_failures}};
+}
+
 double isotherm_height(const core::Body& body, const std::vector<double>& t, double level,
                        const std::vector<unsigned char>* broken) {
     double top = 0.0;

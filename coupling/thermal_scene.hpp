@@ -6,6 +6,8 @@
 #include "core/case_file.hpp"
 #include "thermal/cvode_solver.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +28,9 @@ ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body
 /// Validation of the keys that needs no body (runs before packing).
 void check_thermal_keys(const core::CaseFile& c, const core::Shape& shape,
                         const std::vector<std::string>& effects);
+
+/// CVODE's statistics as they go into summary.json.
+nlohmann::json to_json(const thermal::CvodeStats& st);
 
 /// Highest point of the isotherm T = level, interpolated along the intact beams whose
 /// ends straddle it (0 when no element reaches it); reference positions.

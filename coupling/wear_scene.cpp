@@ -434,11 +434,7 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
         m["thermal_wall_s"] = thermal_s;
         m["coupling_interval_steps"] = interval;
         const auto st = cvode->stats();
-        m["cvode"] = {{"steps", st.steps},
-                      {"rhs_evals", st.rhs_evals},
-                      {"linear_iterations", st.linear_iterations},
-                      {"error_test_failures", st.error_test_failures},
-                      {"nonlinear_failures", st.nonlinear_failures}};
+        m["cvode"] = to_json(st);
     }
     m["dt_s"] = dt;
     m["dt_critical_estimate_s"] = crit.dt;
