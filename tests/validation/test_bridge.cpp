@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <map>
+
 using namespace abrade::test;
 namespace fs = std::filesystem;
 
@@ -20,7 +22,9 @@ nlohmann::json run_case(const std::string& name) {
 }
 } // namespace
 
-TEST(Bridge, ContinuousAgainstTwoZone) {
+// One test, so each of the four cases runs once.
+TEST(Bridge, ContinuousAgainstTwoZoneAndWfaAgainstSg) {
+    std::map<std::string, double> continuous;
     for (const std::string grain : {"wfa", "sg"}) {
         const auto cont = run_case(grain + "_bridge");
         const auto zones = run_case(grain + "_bridge_two_zone");
@@ -34,10 +38,7 @@ TEST(Bridge, ContinuousAgainstTwoZone) {
                     zones["wear_onset_ms"].is_null() ? -1.0 : zones["wear_onset_ms"].get<double>(),
                     100 * (vc - vz) / vz);
         EXPECT_NEAR(vc, vz, 0.25 * vz) << grain;
+        continuous[grain] = vc;
     }
-}
-
-TEST(Bridge, WfaWearsMoreThanSgInContinuousMode) {
-    const auto wfa = run_case("wfa_bridge"), sg = run_case("sg_bridge");
-    EXPECT_GT(wfa["wear_volume_mm3"].get<double>(), sg["wear_volume_mm3"].get<double>());
+    EXPECT_GT(continuous["wfa"], continuous["sg"]) << "WFA wears more than SG in continuous mode";
 }
