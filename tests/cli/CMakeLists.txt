@@ -4,3 +4,6 @@ add_dependencies(cli_bad_input abrade)
 add_dependencies(cli_commands abrade)
 abrade_test(cli_scene_effects unit SOURCES test_scene_effects.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_scene_effects abrade)
+add_test(NAME plot_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_script.sh
+                                   $<TARGET_FILE:abrade> ${PROJECT_SOURCE_DIR})
+set_tests_properties(plot_script PROPERTIES LABELS unit TIMEOUT 300)

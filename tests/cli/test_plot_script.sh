@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The plot script turns a small coupled run's results into PNG figures.
+set -euo pipefail
+abrade=$1; src=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+cat > "$dir/case.toml" <<TOML
+[case]
+name = "plot_small"
+[body]
+shape = "cap"
+diameter = "100 um"
+top_radius = "40 um"
+element_radius = "3 um"
+[effects]
+list = ["beams", "failure", "plane_contact", "friction", "pair_contact", "load", "conduction",
+        "contact_flux", "temperature_strength"]
+[run]
+t_end = "0.05 ms"
+output_interval = "0.01 ms"
+TOML
+"$abrade" run "$dir/case.toml" -q -o "$dir/out"
+/usr/bin/python3 "$src/viz/scripts/plot_results.py" "$dir/out"
+for f in wear.png temperature.png beams.png; do
+  test -s "$dir/out/plots/$f" || { echo "missing $f"; exit 1; }
+  head -c 8 "$dir/out/plots/$f" | od -An -c | grep -q "P   N   G" || { echo "$f is not a PNG"; exit 1; }
+done
+echo "plot script: 3 PNGs written"

@@ -1,0 +1,103 @@
+#!/usr/bin/env python3
+"""Turn an abrade results directory into PNG figures.
+
+Usage: /usr/bin/python3 viz/scripts/plot_results.py RESULTS_DIR [--out DIR]
+
+Reads RESULTS_DIR/series.csv and summary.json and writes, for the measures the
+run has: wear.png (wear volume over time, with the paper's points for WFA and SG),
+temperature.png (peak temperature and 200 C isotherm height over time),
+beams.png (broken beams and third-body elements over time).
+"""
+import argparse
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+# The paper's reference points (MODEL.md section 7).
+PAPER = {
+    "WFA model, 0.85 ms": (0.85, 2.18e-4),
+    "WFA tribometer": (0.85, 2.02e-4),
+    "SG model, 0.85 ms": (0.85, 1.04e-4),
+    "SG tribometer": (0.85, 1.23e-4),
+}
+
+
+def read_series(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        sys.exit(f"{path}: no rows")
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results")
+    ap.add_argument("--out", default=None, help="folder for the PNGs (default: RESULTS/plots)")
+    a = ap.parse_args()
+    series_path = os.path.join(a.results, "series.csv")
+    if not os.path.exists(series_path):
+        sys.exit(f"{series_path}: not found (a run without effects writes no series)")
+    s = read_series(series_path)
+    with open(os.path.join(a.results, "summary.json")) as f:
+        summary = json.load(f)
+    out = a.out or os.path.join(a.results, "plots")
+    os.makedirs(out, exist_ok=True)
+    t_ms = [1e3 * t for t in s["time_s"]]
+    name = summary.get("case", "")
+    written = []
+
+    if "wear_volume_mm3" in s:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ax.plot(t_ms, s["wear_volume_mm3"], label=f"abrade: {name}")
+        for label, (t, v) in PAPER.items():
+            ax.plot([t], [v], "o" if "model" in label else "s", label=f"paper: {label}")
+        ax.axvline(0.18, color="grey", lw=0.8, ls=":", label="paper: first wear ~0.18 ms")
+        ax.set_xlabel("time [ms]")
+        ax.set_ylabel("wear volume [mm$^3$]")
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        written.append(save(fig, out, "wear.png"))
+
+    if "peak_temperature_C" in s:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ax.plot(t_ms, s["peak_temperature_C"], color="C3", label="peak temperature")
+        ax.set_xlabel("time [ms]")
+        ax.set_ylabel("peak temperature [$^\\circ$C]", color="C3")
+        ax2 = ax.twinx()
+        ax2.plot(t_ms, s["isotherm_200C_height_um"], color="C0", label="200 C isotherm")
+        ax2.set_ylabel("200 $^\\circ$C isotherm height [$\\mu$m]", color="C0")
+        ax.grid(alpha=0.3)
+        ax.set_title(name)
+        written.append(save(fig, out, "temperature.png"))
+
+    if "broken_beams" in s:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ax.plot(t_ms, s["broken_beams"], label="broken beams")
+        ax.plot(t_ms, s["third_body_count"], label="third-body elements")
+        ax.set_xlabel("time [ms]")
+        ax.set_ylabel("count")
+        ax.legend()
+        ax.grid(alpha=0.3)
+        written.append(save(fig, out, "beams.png"))
+
+    for w in written:
+        print(w)
+
+
+def save(fig, out, name):
+    path = os.path.join(out, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+if __name__ == "__main__":
+    main()
