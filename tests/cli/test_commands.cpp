@@ -86,3 +86,14 @@ TEST(Commands, CalibrateReachesTheTargets) {
     EXPECT_NEAR(j["reached_poisson"].get<double>(), 0.22, 0.02 * 0.22);
     EXPECT_GT(j["radius_ratio"].get<double>(), 0.0);
 }
+
+TEST(Commands, EveryShippedCaseValidates) {
+    int checked = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(source_dir() / "cases")) {
+        if (entry.path().extension() != ".toml") continue;
+        const auto r = run_abrade("check " + entry.path().string());
+        EXPECT_EQ(r.exit_code, 0) << entry.path() << ":\n" << r.output;
+        ++checked;
+    }
+    EXPECT_GE(checked, 15);
+}
