@@ -7,3 +7,5 @@ add_dependencies(cli_scene_effects abrade)
 add_test(NAME plot_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_script.sh
                                    $<TARGET_FILE:abrade> ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_script PROPERTIES LABELS unit TIMEOUT 300)
+abrade_test(cli_determinism unit SOURCES test_thread_determinism.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(cli_determinism abrade)

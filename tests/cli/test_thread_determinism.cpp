@@ -1,0 +1,54 @@
+// Same answer on any thread count: force and heat sums are gathered per element in
+// a fixed order, so a coupled run on one and on two threads writes identical
+// results (the VTK files, raw binary, compared byte for byte).
+#include "tests/test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+using namespace abrade::test;
+namespace fs = std::filesystem;
+
+TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
+    const fs::path dir = temp_dir("threads");
+    write_file(dir / "case.toml", R"([case]
+name = "threads"
+[body]
+shape = "cap"
+diameter = "100 um"
+top_radius = "40 um"
+element_radius = "3 um"
+[effects]
+list = ["beams", "failure", "plane_contact", "friction", "pair_contact", "adhesion", "load",
+        "conduction", "convection", "flux", "temperature_stiffness", "temperature_strength"]
+[thermal]
+flux = 3e8
+flux_region = "patch"
+flux_radius = "15 um"
+[micro]
+failure_stress_temperatures = [20.0, 199.9, 200.0, 650.0]
+failure_stress_values = [inf, inf, 1e8, 1e8]
+[run]
+t_end = "0.2 ms"
+output_interval = "0.05 ms"
+)");
+    for (const char* threads : {"1", "2"}) {
+        const auto r =
+            run_command("OMP_NUM_THREADS=" + std::string(threads) + " " + ABRADE_EXE + " run " +
+                        (dir / "case.toml").string() + " -q -o " + (dir / threads).string());
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    int compared = 0;
+    for (const auto& entry : fs::directory_iterator(dir / "1/vtk")) {
+        const fs::path other = dir / "2/vtk" / entry.path().filename();
+        ASSERT_TRUE(fs::exists(other)) << other;
+        EXPECT_EQ(read_file(entry.path()), read_file(other)) << entry.path().filename();
+        ++compared;
+    }
+    EXPECT_GE(compared, 10);
+    EXPECT_EQ(read_file(dir / "1/series.csv"), read_file(dir / "2/series.csv"));
+    // The run did something: beams broke and elements tore off.
+    const auto s = nlohmann::json::parse(read_file(dir / "1/summary.json"));
+    EXPECT_GT(s["broken_beams"].get<int>(), 0);
+    EXPECT_GT(s["third_body_count"].get<int>(), 0);
+}
