@@ -319,21 +319,18 @@ nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
         forces();
         kick(s, settings);
         if (beams && has(effects, "failure")) {
-            const Index now = beams->apply_failure(t);
-            if (now > 0) {
-                broken += now;
-                for (Index k = 0; k < beams->size(); ++k) {
-                    if (beams->break_time()[k] != t) continue;
-                    for (const Index e : {beams->first()[k], beams->second()[k]}) {
-                        if (--intact[e] == 0 && had_beams[e] && !third[e]) {
-                            third[e] = 1;
-                            ++third_count;
-                            wear_volume += body.elements.volume(e);
-                            max_height = std::max(max_height, body.elements.position[e].z() +
-                                                                  body.elements.radius[e]);
-                            s.fixed[e] = 0; // a torn-off element is free
-                            if (onset < 0) onset = t;
-                        }
+            const std::vector<Index> now = beams->apply_failure(t);
+            broken += static_cast<Index>(now.size());
+            for (const Index k : now) {
+                for (const Index e : {beams->first()[k], beams->second()[k]}) {
+                    if (--intact[e] == 0 && had_beams[e] && !third[e]) {
+                        third[e] = 1;
+                        ++third_count;
+                        wear_volume += body.elements.volume(e);
+                        max_height = std::max(max_height, body.elements.position[e].z() +
+                                                              body.elements.radius[e]);
+                        s.fixed[e] = 0; // a torn-off element is free
+                        if (onset < 0) onset = t;
                     }
                 }
             }

@@ -101,15 +101,15 @@ double CohesiveBeams::strain_energy() const {
     return total;
 }
 
-Index CohesiveBeams::apply_failure(double time) {
-    Index count = 0;
+std::vector<Index> CohesiveBeams::apply_failure(double time) {
+    std::vector<Index> now;
     for (Index k = 0; k < size(); ++k) {
         if (broken_[k] || !(sigma_vm_[k] > strength_[k])) continue;
         broken_[k] = 1;
         break_time_[k] = time;
-        ++count;
+        now.push_back(k);
     }
-    return count;
+    return now;
 }
 
 CohesiveBeams::Stiffness CohesiveBeams::stiffness(Index k) const {

@@ -44,8 +44,8 @@ class CohesiveBeams {
     /// Elastic energy stored in the intact beams at the last add_forces.
     double strain_energy() const;
     /// Breaks every intact beam whose von Mises stress exceeds its strength; returns
-    /// how many broke. Strength +inf: unbreakable.
-    Index apply_failure(double time);
+    /// the beams that broke now, in increasing index. Strength +inf: unbreakable.
+    std::vector<Index> apply_failure(double time);
 
     void set_youngs_modulus(Index k, double e) { e_[k] = e; }
     void set_strength(Index k, double s) { strength_[k] = s; }

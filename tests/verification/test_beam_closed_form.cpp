@@ -133,10 +133,10 @@ TEST(BeamClosedForm, VonMisesStress) {
     expect_rel(beams.normal_stress()[0], kE * strain, 1e-9);
     expect_rel(beams.von_mises()[0], kE * strain, 1e-9);
     beams.set_strength(0, 0.5 * kE * strain);
-    EXPECT_EQ(beams.apply_failure(1e-6), 1);
+    EXPECT_EQ(beams.apply_failure(1e-6), std::vector<Index>{0});
     EXPECT_EQ(beams.broken()[0], 1);
     EXPECT_DOUBLE_EQ(beams.break_time()[0], 1e-6);
-    EXPECT_EQ(beams.apply_failure(2e-6), 0); // stays broken, counted once
+    EXPECT_TRUE(beams.apply_failure(2e-6).empty()); // stays broken, counted once
 }
 
 TEST(BeamClosedForm, ObjectiveUnderLargeRigidRotation) {
