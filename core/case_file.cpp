@@ -5,8 +5,9 @@
 #include <toml.hpp>
 
 #include <cmath>
-#include <limits>
+#include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace abrade::core {
@@ -167,7 +168,47 @@ struct Converter {
     }
 };
 
+// TOML is UTF-8. toml11 3.7 reads past its buffer on some invalid sequences inside
+// strings (found by the fuzzer, tests/fuzz/regressions), so the reader checks the
+// encoding first: well-formed, shortest form, no surrogates, at most U+10FFFF.
+void check_utf8(const std::string& text, const std::string& name) {
+    int line = 1, column = 1;
+    for (size_t i = 0; i < text.size(); ++column) {
+        const auto b = static_cast<unsigned char>(text[i]);
+        if (b == '\n') {
+            ++line;
+            column = 0;
+        }
+        int len = 0;
+        unsigned cp = 0, min = 0;
+        if (b < 0x80)
+            len = 1, cp = b;
+        else if ((b & 0xE0) == 0xC0)
+            len = 2, cp = b & 0x1Fu, min = 0x80;
+        else if ((b & 0xF0) == 0xE0)
+            len = 3, cp = b & 0x0Fu, min = 0x800;
+        else if ((b & 0xF8) == 0xF0)
+            len = 4, cp = b & 0x07u, min = 0x10000;
+        bool ok = len > 0 && i + static_cast<size_t>(len) <= text.size();
+        for (int k = 1; ok && k < len; ++k) {
+            const auto c = static_cast<unsigned char>(text[i + static_cast<size_t>(k)]);
+            ok = (c & 0xC0) == 0x80;
+            cp = (cp << 6) | (c & 0x3Fu);
+        }
+        ok = ok && cp >= min && cp <= 0x10FFFF && !(cp >= 0xD800 && cp <= 0xDFFF);
+        if (!ok) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "0x%02x", b);
+            throw InputError(name, line,
+                             "not valid UTF-8 (byte " + std::string(hex) + " at column " +
+                                 std::to_string(column) + "); case files are UTF-8 text");
+        }
+        i += static_cast<size_t>(len);
+    }
+}
+
 TomlValue parse_toml(const std::string& text, const std::string& name) {
+    check_utf8(text, name);
     std::istringstream is(text);
     try {
         return toml::parse<toml::discard_comments, std::map, std::vector>(is, name);

@@ -95,13 +95,20 @@ std::vector<KeySpec> make_keys() {
         "convection, contact_flux (flux density over the elements touching the workpiece), "
         "friction_heating (friction power into them). Coupling: temperature_stiffness "
         "(E_mu follows E(T)), temperature_strength (sigma_f follows its table).")
-        .choices = {"adhesion",     "beams",
-                    "conduction",   "contact_flux",
-                    "convection",   "failure",
-                    "flux",         "friction",
-                    "friction_heating", "load",
-                    "pair_contact", "plane_contact",
-                    "temperature_stiffness", "temperature_strength",
+        .choices = {"adhesion",
+                    "beams",
+                    "conduction",
+                    "contact_flux",
+                    "convection",
+                    "failure",
+                    "flux",
+                    "friction",
+                    "friction_heating",
+                    "load",
+                    "pair_contact",
+                    "plane_contact",
+                    "temperature_stiffness",
+                    "temperature_strength",
                     "two_zone"};
 
     // [material]: macro properties, linear between the points
@@ -149,6 +156,9 @@ std::vector<KeySpec> make_keys() {
           0, 10);
     positive(add("thermal.rtol", T::Real, "-", "1e-5", "CVODE relative tolerance."));
     positive(add("thermal.atol", T::Real, "K", "1e-3", "CVODE absolute tolerance."));
+    range(add("thermal.max_steps", T::Integer, "-", "500000",
+              "Most CVODE steps to one output or coupling time; more stops the run (exit 3)."),
+          1, 1e12);
 
     // [micro]: cohesive beams and mass scaling
     positive(add("micro.radius_ratio", T::Real, "-", "0.445", "r_mu: beam radius / mean radius."));
@@ -172,10 +182,8 @@ std::vector<KeySpec> make_keys() {
 
     // [contact]
     positive(add("contact.stiffness", T::Real, "N/m", "1e6", "kappa of every contact law."));
-    range(add("contact.restitution", T::Real, "-", "0.8", "Coefficient of restitution."), 0.01,
-          1);
-    range(add("contact.friction", T::Real, "-", "0.7", "mu_mu, element on the workpiece."), 0,
-          10);
+    range(add("contact.restitution", T::Real, "-", "0.8", "Coefficient of restitution."), 0.01, 1);
+    range(add("contact.friction", T::Real, "-", "0.7", "mu_mu, element on the workpiece."), 0, 10);
     range(add("contact.friction_third_body", T::Real, "-", "0.05",
               "Friction when a third-body element takes part."),
           0, 10);
@@ -199,8 +207,8 @@ std::vector<KeySpec> make_keys() {
                  "Target macro Young's modulus of the virtual tensile test."));
     range(add("calibration.poisson", T::Real, "-", "0.22", "Target macro Poisson's ratio."), 0,
           0.5);
-    positive(add("calibration.tolerance", T::Real, "-", "0.005",
-                 "Relative tolerance on both targets."));
+    positive(
+        add("calibration.tolerance", T::Real, "-", "0.005", "Relative tolerance on both targets."));
 
     // [coupling]
     range(add("coupling.interval", T::Integer, "-", "10",
@@ -212,12 +220,23 @@ std::vector<KeySpec> make_keys() {
     range(add("run.t_end", T::Real, "s", "0.0", "Simulated time."), 0, kBig);
     positive(add("run.output_interval", T::Real, "s", "5e-5",
                  "Interval of series.csv rows and VTK steps."));
-    positive(add("run.dt", T::Real, "s", "", "Mechanical time step (default: dt_factor x dt_crit)."));
+    positive(
+        add("run.dt", T::Real, "s", "", "Mechanical time step (default: dt_factor x dt_crit)."));
     positive(add("run.dt_factor", T::Real, "-", "0.1",
                  "Mechanical step as a fraction of the critical-step estimate."));
+    range(add("run.escape_distance", T::Real, "m", "0.0",
+              "An element farther than this from the body's starting centre has flown off: it "
+              "is frozen where it is and counted (escaped_elements). 0: ten body sizes."),
+          0, kBig);
 
     // [output]
     add("output.vtk", T::Boolean, "-", "true", "Write vtk/elements.pvd and vtk/beams.pvd.");
+    add("output.results_h5", T::Boolean, "-", "true",
+        "Write results.h5 (every output step's fields, the series, SI units).");
+    range(add("output.checkpoint_interval", T::Real, "s", "0.0",
+              "Simulated time between checkpoints (checkpoint.h5, taken at the next coupling "
+              "boundary). 0: only at the end and when SIGINT or SIGTERM stops the run."),
+          0, kBig);
 
     std::sort(k.begin(), k.end(),
               [](const KeySpec& a, const KeySpec& b) { return a.path < b.path; });

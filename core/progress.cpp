@@ -29,6 +29,16 @@ void Progress::update(double fraction, const std::string& text) {
     std::fflush(stderr);
 }
 
+void Progress::note(const std::string& text) {
+    if (quiet_) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    std::fprintf(stderr, "%s%s  %s  elapsed %.0f s%s", tty_ ? "\r" : "", label_.c_str(),
+                 text.c_str(), elapsed, tty_ ? "\033[K" : "\n");
+    open_line_ = tty_;
+    std::fflush(stderr);
+}
+
 void Progress::done(const std::string& text) {
     if (quiet_) return;
     const double elapsed =

@@ -13,6 +13,9 @@ class Progress {
     /// fraction in [0, 1]; text is appended (for example steps per second).
     void update(double fraction, const std::string& text = "");
     void done(const std::string& text = "");
+    /// A stage whose length is not known in advance: one line per event, with the
+    /// elapsed time (live on a terminal, every event in a log).
+    void note(const std::string& text);
 
   private:
     std::string label_;

@@ -25,7 +25,7 @@ FitResult fit_key(const FitOptions& o) {
         v << value;
         r.overrides.push_back(o.key + "=" + v.str());
         r.output_dir = root / ("run_" + std::to_string(best.runs));
-        const fs::path dir = run_case(r);
+        const fs::path dir = run_case(r).dir;
         std::ifstream in(dir / "summary.json");
         const auto s = nlohmann::json::parse(in);
         if (!s.contains(o.measure) || !s[o.measure].is_number())

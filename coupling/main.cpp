@@ -2,6 +2,7 @@
 // 1 anything else.
 #include "core/case_keys.hpp"
 #include "core/errors.hpp"
+#include "core/stop_signal.hpp"
 #include "coupling/fit_key.hpp"
 #include "coupling/run_case.hpp"
 
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
     run->add_option("-o,--output", opt.output_dir, "Results directory (default runs/<case.name>)");
     run->add_option("--set", opt.overrides, "Override a key: --set body.seed=3 (repeatable)");
     run->add_flag("-q,--quiet", opt.quiet, "No progress output");
+    run->add_option("--restart", opt.restart,
+                    "Continue from a checkpoint (DIR/checkpoint.h5 of an earlier run)");
 
     auto* check = app.add_subcommand("check", "Validate a case file without running it");
     check->add_option("case", opt.case_file, "Case file (TOML)")->required();
@@ -56,8 +59,16 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     try {
         if (*run) {
-            const auto dir = abrade::coupling::run_case(opt);
-            std::cout << "results in " << dir.string() << "\n";
+            abrade::core::install_stop_handlers();
+            const auto r = abrade::coupling::run_case(opt);
+            std::cout << "results in " << r.dir.string() << "\n";
+            // Stopped by SIGINT or SIGTERM: the shell's convention, 128 + the signal.
+            if (r.stopped_by_signal) {
+                std::cerr << "abrade: stopped by signal " << r.stopped_by_signal
+                          << "; continue with --restart " << (r.dir / "checkpoint.h5").string()
+                          << "\n";
+                return 128 + r.stopped_by_signal;
+            }
         } else if (*check) {
             abrade::coupling::check_case(opt);
             std::cout << opt.case_file.string() << ": ok\n";

@@ -5,10 +5,14 @@
 #include "core/errors.hpp"
 #include "core/field_registry.hpp"
 #include "core/progress.hpp"
+#include "core/series_table.hpp"
+#include "core/stop_signal.hpp"
 #include "coupling/thermal_scene.hpp"
+#include "coupling/wear_checkpoint.hpp"
 #include "coupling/wear_scene.hpp"
 #include "mechanics/tensile_test.hpp"
 #include "viz/body_file.hpp"
+#include "viz/results_file.hpp"
 #include "viz/vtk_series.hpp"
 
 #include <nlohmann/json.hpp>
@@ -18,6 +22,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <unistd.h>
 
 namespace abrade::coupling {
@@ -70,6 +75,13 @@ Prepared prepare(const RunOptions& o) {
     check_thermal_keys(c, p.shape, effects);
     check_wear_keys(c, p.shape, effects);
 
+    if (!o.restart.empty()) {
+        if (!std::any_of(effects.begin(), effects.end(), is_mechanical))
+            throw InputError(o.restart.string(), 0,
+                             "restart: only scenes with mechanics are restarted (a thermal-only "
+                             "run is short; run it again)");
+        (void)load_checkpoint(o.restart); // a missing or foreign file stops here
+    }
     fs::path out = results_dir(o, c);
     check_writable(out);
     return {std::move(c), p, std::move(out), std::move(effects)};
@@ -91,7 +103,97 @@ void check_case(const RunOptions& options) {
     (void)prepare(options);
 }
 
-fs::path run_case(const RunOptions& options) {
+namespace {
+
+// The thermal-only scene (mechanics and contacts come with the wear scene).
+nlohmann::json run_thermal_scene(const core::CaseFile& c, const core::Body& body,
+                                 const std::vector<std::string>& effects, const fs::path& out,
+                                 bool quiet, nlohmann::json& stage_s) {
+    const auto t_build = std::chrono::steady_clock::now();
+    ThermalScene scene = build_thermal_scene(c, body, effects);
+    thermal::CvodeSolver cvode(
+        *scene.network, std::vector<double>(body.elements.size(), scene.initial), 0.0, scene.cvode);
+    core::FieldRegistry fields;
+    fields.publish({"temperature",
+                    "K",
+                    core::FieldLocation::Element,
+                    1,
+                    [&] { return std::span<const double>(cvode.temperatures()); },
+                    {}});
+    stage_s["thermal_setup"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
+    std::optional<viz::VtkSeries> vtk;
+    if (c.boolean("output.vtk")) vtk.emplace(out / "vtk");
+    std::optional<viz::ResultsFile> results;
+    if (c.boolean("output.results_h5")) results.emplace(out / "results.h5", body);
+    core::SeriesTable series({{"time", "s", "time_s"},
+                              {"peak_temperature", "K", "peak_temperature_C", 1.0, -kZeroCelsius},
+                              {"isotherm_200C_height", "m", "isotherm_200C_height_um", 1e6},
+                              {"energy_in", "J", "energy_in_J"},
+                              {"enthalpy", "J", "enthalpy_J"},
+                              {"cvode_steps", "-", "cvode_steps"}});
+    std::ofstream csv(out / "series.csv");
+    csv.precision(10);
+    series.write_csv_header(csv);
+    double energy_in = 0.0, peak = scene.initial;
+    double last_power = scene.network->boundary_power(cvode.temperatures().data());
+    long row_index = 0;
+    auto row = [&](double t) {
+        const auto& temp = cvode.temperatures();
+        const double now_peak = *std::max_element(temp.begin(), temp.end());
+        peak = std::max(peak, now_peak);
+        series.add_row({t, now_peak, isotherm_height(body, temp, 200.0 + kZeroCelsius), energy_in,
+                        scene.network->enthalpy(temp.data(), scene.initial),
+                        static_cast<double>(cvode.stats().steps)});
+        series.write_csv_row(csv, series.rows() - 1);
+        csv.flush();
+        if (vtk) vtk->write(t, body, fields);
+        if (results) results->write_step(row_index, t, t - cvode.time(), fields);
+        ++row_index;
+    };
+    row(0.0);
+    const double t_end = c.real("run.t_end");
+    const double dt_out = c.real("run.output_interval");
+    core::Progress progress("thermal", quiet);
+    const auto t_solve = std::chrono::steady_clock::now();
+    int stopped = 0;
+    for (int k = 1; k * dt_out < t_end + 0.5 * dt_out && !stopped; ++k) {
+        const double t = std::min(k * dt_out, t_end);
+        const double t_prev = cvode.time();
+        cvode.advance(t);
+        const double power = scene.network->boundary_power(cvode.temperatures().data());
+        energy_in += 0.5 * (power + last_power) * (t - t_prev);
+        last_power = power;
+        row(t);
+        progress.update(t / t_end, "t = " + std::to_string(t * 1e3) + " ms, " +
+                                       std::to_string(cvode.stats().steps) + " CVODE steps");
+        stopped = core::stop_requested();
+    }
+    progress.done();
+    if (results) results->write_series(series);
+    stage_s["thermal_solve"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count();
+    const auto st = cvode.stats();
+    nlohmann::json m;
+    m["steps"] = st.steps;
+    m["peak_temperature_C"] = peak - kZeroCelsius;
+    m["isotherm_200C_height_um"] =
+        1e6 * isotherm_height(body, cvode.temperatures(), 200.0 + kZeroCelsius);
+    m["heated_elements"] = scene.heated.size();
+    m["heated_area_m2"] = scene.heated_area;
+    m["energy_in_J"] = energy_in;
+    m["enthalpy_J"] = scene.network->enthalpy(cvode.temperatures().data(), scene.initial);
+    m["cvode"] = to_json(st);
+    // What an explicit scheme would need: its stability limit at the start.
+    const std::vector<double> t0(body.elements.size(), scene.initial);
+    m["explicit_limit_s"] = scene.network->explicit_limit(t0.data());
+    if (stopped) m["stopped_by_signal"] = stopped;
+    return m;
+}
+
+} // namespace
+
+RunResult run_case(const RunOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     Prepared prep = prepare(options);
     const core::CaseFile& c = prep.c;
@@ -119,81 +221,9 @@ fs::path run_case(const RunOptions& options) {
     fs::create_directories(prep.out);
     if (!body_path.empty() && body_source == "packed") viz::save_body(body, body_path);
 
-    core::FieldRegistry fields;
-    std::optional<viz::VtkSeries> vtk;
-    if (c.boolean("output.vtk")) vtk.emplace(prep.out / "vtk");
     nlohmann::json stage_s = nlohmann::json::object();
     nlohmann::json measures = nlohmann::json::object();
-    long steps = 0;
     const double t_end = prep.effects.empty() ? 0.0 : c.real("run.t_end");
-
-    const bool mechanical = std::any_of(prep.effects.begin(), prep.effects.end(), is_mechanical);
-    if (prep.effects.empty()) {
-        if (vtk) vtk->write(0.0, body, fields);
-    } else if (mechanical) {
-        measures = run_wear_scene(c, body, prep.effects, prep.out, vtk, options.quiet);
-        steps = measures["steps"].get<long>();
-        stage_s["mechanics"] = measures["mechanics_wall_s"];
-    } else {
-        // Thermal-only scene (mechanics and contacts come with the wear scene).
-        const auto t_build = std::chrono::steady_clock::now();
-        ThermalScene scene = build_thermal_scene(c, body, prep.effects);
-        thermal::CvodeSolver cvode(*scene.network,
-                                   std::vector<double>(body.elements.size(), scene.initial), 0.0,
-                                   scene.cvode);
-        fields.publish({"temperature",
-                        "K",
-                        core::FieldLocation::Element,
-                        1,
-                        [&] { return std::span<const double>(cvode.temperatures()); },
-                        {}});
-        stage_s["thermal_setup"] =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
-        std::ofstream series(prep.out / "series.csv");
-        series << "time_s,peak_temperature_C,isotherm_200C_height_um,energy_in_J,enthalpy_J,"
-                  "cvode_steps\n";
-        series.precision(10);
-        double energy_in = 0.0, peak = scene.initial;
-        double last_power = scene.network->boundary_power(cvode.temperatures().data());
-        auto row = [&](double t) {
-            const auto& temp = cvode.temperatures();
-            const double now_peak = *std::max_element(temp.begin(), temp.end());
-            peak = std::max(peak, now_peak);
-            series << t << "," << now_peak - kZeroCelsius << ","
-                   << 1e6 * isotherm_height(body, temp, 200.0 + kZeroCelsius) << "," << energy_in
-                   << "," << scene.network->enthalpy(temp.data(), scene.initial) << ","
-                   << cvode.stats().steps << "\n";
-            if (vtk) vtk->write(t, body, fields);
-        };
-        row(0.0);
-        const double dt_out = c.real("run.output_interval");
-        core::Progress progress("thermal", options.quiet);
-        const auto t_solve = std::chrono::steady_clock::now();
-        for (int k = 1; k * dt_out < t_end + 0.5 * dt_out; ++k) {
-            const double t = std::min(k * dt_out, t_end);
-            const double t_prev = cvode.time();
-            cvode.advance(t);
-            const double power = scene.network->boundary_power(cvode.temperatures().data());
-            energy_in += 0.5 * (power + last_power) * (t - t_prev);
-            last_power = power;
-            row(t);
-            progress.update(t / t_end, std::to_string(cvode.stats().steps) + " CVODE steps");
-        }
-        progress.done();
-        stage_s["thermal_solve"] =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count();
-        const auto st = cvode.stats();
-        steps = st.steps;
-        measures["peak_temperature_C"] = peak - kZeroCelsius;
-        measures["isotherm_200C_height_um"] =
-            1e6 * isotherm_height(body, cvode.temperatures(), 200.0 + kZeroCelsius);
-        measures["heated_elements"] = scene.heated.size();
-        measures["heated_area_m2"] = scene.heated_area;
-        measures["energy_in_J"] = energy_in;
-        measures["enthalpy_J"] =
-            scene.network->enthalpy(cvode.temperatures().data(), scene.initial);
-        measures["cvode"] = to_json(st);
-    }
 
     const auto& r = body.report;
     nlohmann::json s;
@@ -204,6 +234,40 @@ fs::path run_case(const RunOptions& options) {
     s["body_source"] = body_source;
     s["n_elements"] = r.n_elements;
     s["n_beams"] = r.n_beams;
+    s["effects"] = prep.effects;
+    s["t_end_s"] = t_end;
+    s["keys"] = c.given();
+
+    const bool mechanical = std::any_of(prep.effects.begin(), prep.effects.end(), is_mechanical);
+    try {
+        if (prep.effects.empty()) {
+            const core::FieldRegistry none;
+            if (c.boolean("output.vtk")) viz::VtkSeries(prep.out / "vtk").write(0.0, body, none);
+            if (c.boolean("output.results_h5"))
+                viz::ResultsFile(prep.out / "results.h5", body).write_step(0, 0.0, 0.0, none);
+            measures["steps"] = 0;
+        } else if (mechanical) {
+            WearSceneIo io;
+            io.out = prep.out;
+            io.vtk = c.boolean("output.vtk");
+            io.results_h5 = c.boolean("output.results_h5");
+            io.quiet = options.quiet;
+            io.restart = options.restart;
+            measures = run_wear_scene(c, body, prep.effects, io);
+            stage_s["mechanics"] = measures["mechanics_wall_s"];
+        } else {
+            measures = run_thermal_scene(c, body, prep.effects, prep.out, options.quiet, stage_s);
+        }
+    } catch (const NumericalError& e) {
+        // What was written stays; the summary says why the run stopped.
+        s["status"] = "numerical_failure";
+        s["error"] = e.what();
+        s["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        write_json_atomically(s, prep.out / "summary.json");
+        throw;
+    }
+    const int signal = measures.value("stopped_by_signal", 0);
+    s["status"] = signal ? "stopped" : "completed";
     s["mean_radius_m"] = r.mean_radius;
     s["mean_coordination"] = r.mean_coordination;
     s["packing_fraction"] = r.packing_fraction;
@@ -217,16 +281,12 @@ fs::path run_case(const RunOptions& options) {
     for (const auto& name : body.sets.names())
         sets[name] = body.sets.get(name).size();
     s["sets"] = sets;
-    s["effects"] = prep.effects;
-    s["steps"] = steps;
-    s["t_end_s"] = t_end;
     s["stage_wall_s"] = stage_s;
     for (const auto& [key, value] : measures.items())
         s[key] = value;
-    s["keys"] = c.given();
     s["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_json_atomically(s, prep.out / "summary.json");
-    return prep.out;
+    return {prep.out, signal};
 }
 
 fs::path calibrate_case(const RunOptions& options) {
@@ -243,8 +303,18 @@ fs::path calibrate_case(const RunOptions& options) {
                                        c.real("micro.poisson")};
     const double e = c.real("calibration.youngs_modulus"), nu = c.real("calibration.poisson");
     const auto t0 = std::chrono::steady_clock::now();
-    const mechanics::Calibration cal =
-        mechanics::calibrate(body, e, nu, start, c.real("calibration.tolerance"));
+    core::Progress tests("calibration", options.quiet);
+    const mechanics::Calibration cal = mechanics::calibrate(
+        body, e, nu, start, c.real("calibration.tolerance"),
+        [&](int n, const mechanics::BeamSection& s, const mechanics::TensileResult& r) {
+            std::ostringstream os;
+            os.precision(4);
+            os << "tensile test " << n << ": r_mu " << s.radius_ratio << ", E_mu "
+               << s.youngs_modulus / 1e9 << " GPa -> E " << r.youngs_modulus / 1e9 << " GPa, nu "
+               << r.poisson << " (targets " << e / 1e9 << " GPa, " << nu << ")";
+            tests.note(os.str());
+        });
+    tests.done("(" + std::to_string(cal.tensile_tests) + " tensile tests)");
     fs::create_directories(prep.out);
     nlohmann::json j;
     j["case"] = c.string("case.name");

@@ -90,6 +90,7 @@ ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body
         std::make_unique<thermal::ThermalNetwork>(body, m, c.real("thermal.radius_ratio"));
     scene.initial = c.real("thermal.initial_temperature") + kZeroCelsius;
     scene.cvode.rtol = c.real("thermal.rtol");
+    scene.cvode.max_steps = c.integer("thermal.max_steps");
     scene.cvode.atol = c.real("thermal.atol");
 
     if (has(effects, "flux")) {

@@ -7,7 +7,6 @@
 #include "core/body.hpp"
 #include "core/case_file.hpp"
 #include "core/field_registry.hpp"
-#include "viz/vtk_series.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -23,12 +22,21 @@ bool is_mechanical(const std::string& effect);
 void check_wear_keys(const core::CaseFile& c, const core::Shape& shape,
                      const std::vector<std::string>& effects);
 
-/// Runs the scene to run.t_end; writes series.csv and VTK steps; returns the measures
-/// for summary.json. Throws NumericalError on instability or non-finite state.
+/// Where the scene writes, and where it starts.
+struct WearSceneIo {
+    std::filesystem::path out; ///< results directory (exists)
+    bool vtk = true, results_h5 = true, quiet = false;
+    std::filesystem::path restart; ///< a checkpoint to continue from, or empty
+    std::vector<double> vtk_times; ///< set from the checkpoint on a restart
+};
+
+/// Runs the scene to run.t_end (or to SIGINT/SIGTERM, see core/stop_signal.hpp);
+/// writes series.csv, results.h5, VTK steps and checkpoint.h5; returns the measures
+/// for summary.json ("stopped_by_signal" when a signal stopped it). Throws
+/// NumericalError on instability or non-finite state, InputError for a checkpoint
+/// that does not fit the case.
 nlohmann::json run_wear_scene(const core::CaseFile& c, core::Body& body,
-                              const std::vector<std::string>& effects,
-                              const std::filesystem::path& out, std::optional<viz::VtkSeries>& vtk,
-                              bool quiet);
+                              const std::vector<std::string>& effects, const WearSceneIo& io);
 
 /// Height of the cap of a sphere of radius r whose volume is v (Newton).
 double cap_height_for_volume(double r, double v);

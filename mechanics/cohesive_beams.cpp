@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace abrade::mechanics {
 
@@ -107,9 +108,21 @@ std::vector<Index> CohesiveBeams::apply_failure(double time) {
         if (broken_[k] || !(sigma_vm_[k] > strength_[k])) continue;
         broken_[k] = 1;
         break_time_[k] = time;
+        clear_stress(k);
         now.push_back(k);
     }
     return now;
+}
+
+void CohesiveBeams::restore_failure(std::vector<unsigned char> broken,
+                                    std::vector<double> break_time) {
+    if (broken.size() != broken_.size() || break_time.size() != break_time_.size())
+        throw std::invalid_argument("restore_failure: wrong number of beams");
+    // In place: the thermal network holds a view of broken_.
+    std::copy(broken.begin(), broken.end(), broken_.begin());
+    break_time_ = std::move(break_time);
+    for (Index k = 0; k < size(); ++k)
+        if (broken_[k]) clear_stress(k);
 }
 
 CohesiveBeams::Stiffness CohesiveBeams::stiffness(Index k) const {

@@ -49,6 +49,11 @@ class CohesiveBeams {
 
     void set_youngs_modulus(Index k, double e) { e_[k] = e; }
     void set_strength(Index k, double s) { strength_[k] = s; }
+    /// For a restart: the failure state as a checkpoint holds it.
+    void restore_failure(std::vector<unsigned char> broken, std::vector<double> break_time);
+
+    const std::vector<double>& youngs_modulus() const { return e_; }
+    const std::vector<double>& strength() const { return strength_; }
 
     const std::vector<Index>& first() const { return i_; }
     const std::vector<Index>& second() const { return j_; }
@@ -68,6 +73,8 @@ class CohesiveBeams {
     const core::Incidence& incidence() const { return inc_; }
 
   private:
+    /// A broken beam carries nothing: its stresses and energy read zero.
+    void clear_stress(Index k) { sigma_vm_[k] = sigma_[k] = tau_[k] = energy_[k] = 0.0; }
     std::vector<Index> i_, j_;
     std::vector<double> l0_, rb_, e_, nu_;
     std::vector<Vec3> a_i_, a_j_; ///< rest direction in each end's frame

@@ -85,12 +85,16 @@ TensileResult virtual_tensile_test(const core::Body& sample, const BeamSection& 
 
 namespace abrade::mechanics {
 
-Calibration calibrate(const core::Body& sample, double target_e, double target_nu,
-                      BeamSection start, double rel_tol) {
+Calibration
+calibrate(const core::Body& sample, double target_e, double target_nu, BeamSection start,
+          double rel_tol,
+          const std::function<void(int, const BeamSection&, const TensileResult&)>& on_test) {
     Calibration out;
     auto test = [&](const BeamSection& sec) {
         ++out.tensile_tests;
-        return virtual_tensile_test(sample, sec);
+        const TensileResult r = virtual_tensile_test(sample, sec);
+        if (on_test) on_test(out.tensile_tests, sec, r);
+        return r;
     };
     // nu depends on r_mu (and nu_mu), not on E_mu: secant on r_mu.
     BeamSection a = start, b = start;

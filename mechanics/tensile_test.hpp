@@ -8,6 +8,8 @@
 #include "core/body.hpp"
 #include "mechanics/cohesive_beams.hpp"
 
+#include <functional>
+
 namespace abrade::mechanics {
 
 struct TensileResult {
@@ -34,7 +36,10 @@ struct Calibration {
 
 /// Finds r_mu for the macro Poisson ratio (secant), then E_mu for the macro Young's
 /// modulus (the static response is linear in E_mu), each within rel_tol.
-Calibration calibrate(const core::Body& sample, double target_youngs_modulus, double target_poisson,
-                      BeamSection start, double rel_tol = 0.005);
+/// on_test, when given, hears after every tensile test what it found (for progress).
+Calibration
+calibrate(const core::Body& sample, double target_youngs_modulus, double target_poisson,
+          BeamSection start, double rel_tol = 0.005,
+          const std::function<void(int, const BeamSection&, const TensileResult&)>& on_test = {});
 
 } // namespace abrade::mechanics

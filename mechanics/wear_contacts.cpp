@@ -38,6 +38,13 @@ void WearContacts::maybe_rebuild(const ElementState& s) {
     ++rebuilds_;
 }
 
+void WearContacts::restore_list(std::vector<Vec3> x_at_build, long rebuilds) {
+    x_at_build_ = std::move(x_at_build);
+    rebuilds_ = rebuilds;
+    if (pairs_ && x_at_build_.size() == radius_.size())
+        list_ = core::build_neighbour_list(x_at_build_, radius_, skin_);
+}
+
 void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>& third,
                               const CohesiveBeams* beams) {
     const Index n = s.size();
@@ -99,6 +106,27 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
         }
         s.f[i] += f;
     }
+}
+
+double WearContacts::elastic_energy(const ElementState& s, const CohesiveBeams* beams) {
+    const double k = p_.stiffness;
+    double e = 0.0;
+    const Index n = s.size();
+    if (pairs_) maybe_rebuild(s);
+    for (Index i = 0; i < n; ++i) {
+        const double ri = radius_[i];
+        if (plane_ && s.x[i].z() < ri) e += 0.5 * k * (ri - s.x[i].z()) * (ri - s.x[i].z());
+        if (!pairs_) continue;
+        for (const Index j : list_.row(i)) {
+            if (j < i) continue;
+            const double gap = (s.x[j] - s.x[i]).norm() - ri - radius_[j];
+            if (gap >= 0) continue;
+            const Index b = beam_between(i, j, beams);
+            if (b >= 0 && !beams->broken()[b]) continue;
+            e += 0.5 * k * gap * gap;
+        }
+    }
+    return e;
 }
 
 Index WearContacts::touching() const {

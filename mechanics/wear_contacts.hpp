@@ -24,7 +24,14 @@ class WearContacts {
     /// Normal force of each element on the workpiece at the last add_forces (N).
     const std::vector<double>& plane_normal_force() const { return plane_fn_; }
     Index touching() const;
+    /// Elastic energy in the contacts now (1/2 k overlap^2 over overlapping pairs not
+    /// bonded by an intact beam, and against the plane): a packing's small overlaps
+    /// hold some, which the energy watch counts as available.
+    double elastic_energy(const ElementState& s, const CohesiveBeams* beams);
     long rebuilds() const { return rebuilds_; }
+    /// Positions at the last list rebuild; a restart rebuilds the same list from them.
+    const std::vector<Vec3>& positions_at_rebuild() const { return x_at_build_; }
+    void restore_list(std::vector<Vec3> x_at_build, long rebuilds);
 
   private:
     /// The beam joining i and j (intact or broken), or -1.

@@ -109,6 +109,7 @@ void CvodeSolver::advance(double t_out) {
     if (t_out <= time_) return;
     sunrealtype reached = time_;
     const int flag = CVode(impl_->mem.get(), t_out, impl_->y.get(), &reached, CV_NORMAL);
+    counted_ = false; // CVode reset the counters on its first call after a reinit
     if (flag < 0) {
         std::ostringstream os;
         os << "CVODE failed at t = " << reached << " s (aiming for " << t_out
@@ -130,10 +131,12 @@ void CvodeSolver::advance(double t_out) {
 
 void CvodeSolver::reinit() {
     before_reinit_ = stats();
+    counted_ = true;
     impl_->check(CVodeReInit(impl_->mem.get(), time_, impl_->y.get()), "reinit");
 }
 
 CvodeStats CvodeSolver::stats() const {
+    if (counted_) return before_reinit_;
     void* mem = impl_->mem.get();
     CvodeStats s;
     CVodeGetNumSteps(mem, &s.steps);
@@ -143,15 +146,12 @@ CvodeStats CvodeSolver::stats() const {
     CVodeGetNumErrTestFails(mem, &s.error_test_failures);
     CVodeGetNumNonlinSolvConvFails(mem, &s.nonlinear_failures);
     CVodeGetNumJtimesEvals(mem, &s.jtimes_evals);
-    const CvodeStats& b = before_reinit_;
-    s.steps += b.steps;
-    s.rhs_evals += b.rhs_evals;
-    s.linear_iterations += b.linear_iterations;
-    s.preconditioner_setups += b.preconditioner_setups;
-    s.error_test_failures += b.error_test_failures;
-    s.nonlinear_failures += b.nonlinear_failures;
-    s.jtimes_evals += b.jtimes_evals;
+    s += before_reinit_;
     return s;
+}
+
+void CvodeSolver::add_prior_stats(const CvodeStats& p) {
+    before_reinit_ += p;
 }
 
 long explicit_euler(const ThermalNetwork& network, std::vector<double>& temperature, double t0,

@@ -20,6 +20,16 @@ struct CvodeSettings {
 struct CvodeStats {
     long steps = 0, rhs_evals = 0, linear_iterations = 0, preconditioner_setups = 0,
          error_test_failures = 0, nonlinear_failures = 0, jtimes_evals = 0;
+    CvodeStats& operator+=(const CvodeStats& o) {
+        steps += o.steps;
+        rhs_evals += o.rhs_evals;
+        linear_iterations += o.linear_iterations;
+        preconditioner_setups += o.preconditioner_setups;
+        error_test_failures += o.error_test_failures;
+        nonlinear_failures += o.nonlinear_failures;
+        jtimes_evals += o.jtimes_evals;
+        return *this;
+    }
 };
 
 class CvodeSolver {
@@ -39,11 +49,16 @@ class CvodeSolver {
     double time() const { return time_; }
     /// Statistics summed over every restart.
     CvodeStats stats() const;
+    /// A run restarted from a checkpoint counts the work done before it.
+    void add_prior_stats(const CvodeStats& prior);
 
   private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
     CvodeStats before_reinit_; ///< CVodeReInit zeroes CVODE's counters; keep the sum
+    /// After a reinit and before the next CVode call, the linear solver's counters
+    /// still hold the last interval (CVODE zeroes them on that call): counted already.
+    bool counted_ = false;
     std::vector<double> t_;
     double time_;
 };

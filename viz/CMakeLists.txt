@@ -1,6 +1,7 @@
 add_library(abrade_viz
   body_file.cpp
   h5_handle.cpp
+  results_file.cpp
   vtk_series.cpp
 )
 target_link_libraries(abrade_viz PUBLIC abrade_core hdf5::hdf5 PRIVATE ${VTK_LIBRARIES})

@@ -1,5 +1,7 @@
 #include "viz/h5_handle.hpp"
 
+#include <algorithm>
+
 namespace abrade::viz::h5 {
 
 H5Handle create_file(const std::string& path) {
@@ -18,6 +20,22 @@ H5Handle open_group(hid_t parent, const std::string& name) {
 }
 bool exists(hid_t parent, const std::string& name) {
     return H5Lexists(parent, name.c_str(), H5P_DEFAULT) > 0;
+}
+
+std::vector<std::string> children(hid_t group) {
+    std::vector<std::string> out;
+    H5G_info_t info{};
+    if (H5Gget_info(group, &info) < 0) throw std::runtime_error("HDF5: not a group");
+    for (hsize_t k = 0; k < info.nlinks; ++k) {
+        const ssize_t n =
+            H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+        std::string name(static_cast<size_t>(std::max<ssize_t>(n, 0)) + 1, '\0');
+        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), name.size(),
+                           H5P_DEFAULT);
+        name.resize(static_cast<size_t>(std::max<ssize_t>(n, 0)));
+        out.push_back(name);
+    }
+    return out;
 }
 
 namespace {

@@ -47,6 +47,8 @@ H5Handle open_file(const std::string& path);
 H5Handle create_group(hid_t parent, const std::string& name);
 H5Handle open_group(hid_t parent, const std::string& name);
 bool exists(hid_t parent, const std::string& name);
+/// Names of the links in a group, in name order.
+std::vector<std::string> children(hid_t group);
 void write(hid_t parent, const std::string& name, const std::vector<double>& data,
            const std::vector<hsize_t>& dims, const std::string& unit = "");
 void write(hid_t parent, const std::string& name, const std::vector<int>& data,

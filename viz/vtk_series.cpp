@@ -136,6 +136,8 @@ void VtkSeries::write_pvd(const std::string& name) const {
         for (size_t s = 0; s < times_.size(); ++s) {
             char tag[32];
             std::snprintf(tag, sizeof tag, "%06zu", s);
+            // A run restarted into another folder lists only the steps it holds.
+            if (!std::filesystem::exists(dir_ / (name + "_" + tag + ".vtp"))) continue;
             os << "    <DataSet timestep=\"" << times_[s] << "\" group=\"\" part=\"0\" file=\""
                << name << "_" << tag << ".vtp\"/>\n";
         }

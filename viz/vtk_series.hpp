@@ -20,6 +20,9 @@ class VtkSeries {
     void write(double time, const core::Body& body, const core::FieldRegistry& fields,
                std::span<const Vec3> positions = {});
     int steps() const { return static_cast<int>(times_.size()); }
+    const std::vector<double>& times() const { return times_; }
+    /// A restarted run continues the numbering after the steps written before it.
+    void resume(std::vector<double> times) { times_ = std::move(times); }
 
   private:
     void write_pvd(const std::string& name) const;

@@ -9,3 +9,9 @@ add_test(NAME plot_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_scr
 set_tests_properties(plot_script PROPERTIES LABELS unit TIMEOUT 300)
 abrade_test(cli_determinism unit SOURCES test_thread_determinism.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_determinism abrade)
+abrade_test(cli_restart unit SOURCES test_restart.cpp
+            LIBS abrade_coupling nlohmann_json::nlohmann_json)
+add_dependencies(cli_restart abrade)
+abrade_test(cli_results_file unit SOURCES test_results_file.cpp
+            LIBS abrade_viz nlohmann_json::nlohmann_json)
+add_dependencies(cli_results_file abrade)

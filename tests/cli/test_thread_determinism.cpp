@@ -1,6 +1,7 @@
 // Same answer on any thread count: force and heat sums are gathered per element in
 // a fixed order, so a coupled run on one and on two threads writes identical
 // results (the VTK files, raw binary, compared byte for byte).
+#include "tests/cli/small_coupled_case.hpp"
 #include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -11,27 +12,7 @@ namespace fs = std::filesystem;
 
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
     const fs::path dir = temp_dir("threads");
-    write_file(dir / "case.toml", R"([case]
-name = "threads"
-[body]
-shape = "cap"
-diameter = "100 um"
-top_radius = "40 um"
-element_radius = "3 um"
-[effects]
-list = ["beams", "failure", "plane_contact", "friction", "pair_contact", "adhesion", "load",
-        "conduction", "convection", "flux", "temperature_stiffness", "temperature_strength"]
-[thermal]
-flux = 3e8
-flux_region = "patch"
-flux_radius = "15 um"
-[micro]
-failure_stress_temperatures = [20.0, 199.9, 200.0, 650.0]
-failure_stress_values = [inf, inf, 1e8, 1e8]
-[run]
-t_end = "0.2 ms"
-output_interval = "0.05 ms"
-)");
+    write_file(dir / "case.toml", small_coupled_case("threads"));
     for (const char* threads : {"1", "2"}) {
         const auto r =
             run_command("OMP_NUM_THREADS=" + std::string(threads) + " " + ABRADE_EXE + " run " +

@@ -1,2 +1,12 @@
-abrade_test(stability_cases stability SOURCES test_unstable_step.cpp)
-add_dependencies(stability_cases abrade)
+abrade_test(stability_suite stability SOURCES test_hard_cases.cpp
+            LIBS abrade_viz nlohmann_json::nlohmann_json)
+add_dependencies(stability_suite abrade)
+# The case-reader fuzzer (clang, libFuzzer): regression inputs, then 60 s of fuzzing.
+find_program(ABRADE_CLANGXX clang++)
+if(ABRADE_CLANGXX)
+  add_test(NAME fuzz_case_reader
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh ${CMAKE_BINARY_DIR}/fuzz 60)
+  set_tests_properties(fuzz_case_reader PROPERTIES LABELS stability TIMEOUT 400)
+else()
+  message(WARNING "clang++ not found: the fuzz test is not registered (apt-get install clang)")
+endif()

@@ -6,7 +6,9 @@ Usage: /usr/bin/python3 viz/scripts/plot_results.py RESULTS_DIR [--out DIR]
 Reads RESULTS_DIR/series.csv and summary.json and writes, for the measures the
 run has: wear.png (wear volume over time, with the paper's points for WFA and SG),
 temperature.png (peak temperature and 200 C isotherm height over time),
-beams.png (broken beams and third-body elements over time).
+beams.png (broken beams and third-body elements over time), and, from results.h5
+when the run computed temperatures, profile.png (temperature along the grain axis,
+z, at every output step: elements within two mean radii of the axis).
 """
 import argparse
 import csv
@@ -87,8 +89,53 @@ def main():
         ax.grid(alpha=0.3)
         written.append(save(fig, out, "beams.png"))
 
+    h5_path = os.path.join(a.results, "results.h5")
+    if os.path.exists(h5_path):
+        profile = axis_profile(h5_path)
+        if profile:
+            fig, ax = plt.subplots(figsize=(6, 4))
+            cmap = plt.get_cmap("viridis")
+            for k, (t, z, temp) in enumerate(profile):
+                ax.plot(z, temp, ".-", ms=3, lw=0.8, color=cmap(k / max(1, len(profile) - 1)),
+                        label=f"{1e3 * t:.3g} ms")
+            ax.set_xlabel("height above the workpiece z [$\\mu$m]")
+            ax.set_ylabel("temperature [$^\\circ$C]")
+            ax.set_title(f"{name}: along the grain axis")
+            ax.legend(fontsize=6, ncol=2)
+            ax.grid(alpha=0.3)
+            written.append(save(fig, out, "profile.png"))
+
     for w in written:
         print(w)
+
+
+def axis_profile(path, max_curves=8):
+    """(time, z in um, T in C) per output step for the elements near the z axis,
+    binned by height; None when the run has no temperatures."""
+    import h5py
+    import numpy as np
+
+    with h5py.File(path, "r") as f:
+        radius = f["body/radius"][()]
+        x0 = f["body/reference_position"][()]
+        steps = sorted(f["data"].keys(), key=int)
+        if not steps or "temperature" not in f["data"][steps[0]]["elements"]:
+            return None
+        centre = x0[:, :2].mean(axis=0)
+        near = np.hypot(*(x0[:, :2] - centre).T) < 2.0 * radius.mean()
+        if near.sum() < 2:
+            return None
+        z = x0[near, 2]
+        order = np.argsort(z)
+        pick = steps[:: max(1, len(steps) // max_curves)]
+        if pick[-1] != steps[-1]:
+            pick.append(steps[-1])
+        out = []
+        for s in pick:
+            g = f["data"][s]
+            temp = g["elements/temperature"][()][near] - 273.15
+            out.append((g.attrs["time"], 1e6 * z[order], temp[order]))
+        return out
 
 
 def save(fig, out, name):

@@ -1,0 +1,196 @@
+// Checkpoint and restart (issue 7): a run of N steps and a run of N/2 steps
+// restarted for N/2 more give identical results bit for bit, in the middle of a
+// coupled run with broken beams and a third body; SIGTERM leaves a readable
+// checkpoint and results; a checkpoint that does not fit the case is refused.
+#include "coupling/wear_checkpoint.hpp"
+#include "tests/cli/small_coupled_case.hpp"
+#include "tests/test_util.hpp"
+#include "viz/h5_handle.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+using namespace abrade::test;
+namespace fs = std::filesystem;
+using abrade::coupling::load_checkpoint;
+using abrade::coupling::WearCheckpoint;
+
+namespace {
+
+nlohmann::json summary(const fs::path& dir) {
+    return nlohmann::json::parse(read_file(dir / "summary.json"));
+}
+
+// Every array and number of two checkpoints, compared exactly.
+void expect_same_state(const WearCheckpoint& a, const WearCheckpoint& b) {
+    EXPECT_EQ(a.step, b.step);
+    EXPECT_EQ(a.time, b.time);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.v, b.v);
+    EXPECT_EQ(a.w, b.w);
+    EXPECT_EQ(a.f, b.f);
+    EXPECT_EQ(a.torque, b.torque);
+    ASSERT_EQ(a.q.size(), b.q.size());
+    for (size_t i = 0; i < a.q.size(); ++i)
+        EXPECT_EQ(a.q[i].coeffs(), b.q[i].coeffs()) << "orientation of element " << i;
+    EXPECT_EQ(a.fixed, b.fixed);
+    EXPECT_EQ(a.third, b.third);
+    EXPECT_EQ(a.intact, b.intact);
+    EXPECT_EQ(a.broken, b.broken);
+    EXPECT_EQ(a.break_time, b.break_time);
+    EXPECT_EQ(a.youngs_modulus, b.youngs_modulus);
+    EXPECT_EQ(a.strength, b.strength);
+    EXPECT_EQ(a.x_at_rebuild, b.x_at_rebuild);
+    EXPECT_EQ(a.rebuilds, b.rebuilds);
+    EXPECT_EQ(a.temperature, b.temperature);
+    EXPECT_EQ(a.power, b.power);
+    EXPECT_EQ(a.cvode.steps, b.cvode.steps);
+    EXPECT_EQ(a.cvode.rhs_evals, b.cvode.rhs_evals);
+    EXPECT_EQ(a.cvode.linear_iterations, b.cvode.linear_iterations);
+    EXPECT_EQ(a.wear_volume, b.wear_volume);
+    EXPECT_EQ(a.onset, b.onset);
+    EXPECT_EQ(a.third_count, b.third_count);
+    EXPECT_EQ(a.broken_count, b.broken_count);
+    EXPECT_EQ(a.series.values(), b.series.values());
+}
+
+std::string run(const fs::path& dir, const std::string& args) {
+    const auto r = run_abrade("run " + (dir / "case.toml").string() + " -q " + args);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return r.output;
+}
+
+} // namespace
+
+TEST(Restart, HalfAndHalfIsBitForBitInACoupledRunWithBreakage) {
+    const fs::path dir = temp_dir("restart");
+    write_file(dir / "case.toml", small_coupled_case("restart"));
+    run(dir, "-o " + (dir / "full").string());
+    run(dir, "-o " + (dir / "half").string() + " --set run.t_end=0.1ms");
+    // The restart point is in the middle of the breakage.
+    const auto mid = summary(dir / "half");
+    ASSERT_GT(mid["broken_beams"].get<int>(), 0);
+    ASSERT_GT(mid["third_body_count"].get<int>(), 0);
+    ASSERT_EQ(mid["steps"].get<long>(), 50);
+    // Restarted into its own folder, and into the first run's folder.
+    run(dir,
+        "-o " + (dir / "rest").string() + " --restart " + (dir / "half/checkpoint.h5").string());
+    run(dir,
+        "-o " + (dir / "half").string() + " --restart " + (dir / "half/checkpoint.h5").string());
+
+    const WearCheckpoint full = load_checkpoint(dir / "full/checkpoint.h5");
+    for (const char* other : {"rest", "half"}) {
+        SCOPED_TRACE(other);
+        expect_same_state(full, load_checkpoint(dir / other / "checkpoint.h5"));
+        EXPECT_EQ(read_file(dir / "full/series.csv"), read_file(dir / other / "series.csv"));
+        const auto a = summary(dir / "full"), b = summary(dir / other);
+        for (const char* key : {"wear_volume_mm3", "broken_beams", "third_body_count",
+                                "peak_temperature_C", "isotherm_200C_height_um", "steps",
+                                "contact_rebuilds", "wear_onset_ms", "cracks_in_grain"})
+            EXPECT_EQ(a[key], b[key]) << key;
+        EXPECT_EQ(a["cvode"], b["cvode"]);
+        EXPECT_EQ(b["restart_step"].get<long>(), 50);
+    }
+    // The VTK steps after the restart point are byte-identical; the restarted
+    // folder lists only the steps it holds.
+    int compared = 0;
+    for (const auto& e : fs::directory_iterator(dir / "rest/vtk")) {
+        if (e.path().extension() != ".vtp") continue;
+        EXPECT_EQ(read_file(e.path()), read_file(dir / "full/vtk" / e.path().filename()))
+            << e.path().filename();
+        ++compared;
+    }
+    EXPECT_EQ(compared, 4); // elements and beams at 0.15 and 0.2 ms
+    EXPECT_EQ(read_file(dir / "full/vtk/elements.pvd"), read_file(dir / "half/vtk/elements.pvd"));
+    EXPECT_EQ(read_file(dir / "rest/vtk/elements.pvd").find("elements_000002.vtp"),
+              std::string::npos);
+}
+
+TEST(Restart, CheckpointThatDoesNotFitIsRefused) {
+    const fs::path dir = temp_dir("restart_refused");
+    write_file(dir / "case.toml", small_coupled_case("refused"));
+    run(dir, "-o " + (dir / "a").string() + " --set run.t_end=0.02ms");
+    const std::string ckpt = (dir / "a/checkpoint.h5").string();
+    struct Bad {
+        std::string args, message;
+    };
+    const std::vector<Bad> bad{
+        {"--set run.dt=1e-6", "time step"},
+        {"--set body.seed=7", "another body"},
+        {"--set 'effects.list=[\"beams\",\"load\",\"plane_contact\"]'", "effects"},
+        {"--set run.t_end=0.01ms", "past run.t_end"},
+    };
+    for (const Bad& b : bad) {
+        const auto r = run_abrade("run " + (dir / "case.toml").string() + " -q -o " +
+                                  (dir / "b").string() + " --restart " + ckpt + " " + b.args);
+        EXPECT_EQ(r.exit_code, 2) << b.args << "\n" << r.output;
+        EXPECT_NE(r.output.find(b.message), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find(ckpt), std::string::npos) << r.output;
+    }
+    write_file(dir / "not.h5", "plain text");
+    for (const std::string& file : {(dir / "not.h5").string(), (dir / "missing.h5").string()}) {
+        const auto r = run_abrade("run " + (dir / "case.toml").string() + " -q -o " +
+                                  (dir / "c").string() + " --restart " + file);
+        EXPECT_EQ(r.exit_code, 2) << r.output;
+        EXPECT_NE(r.output.find(file), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(dir / "c")) << "nothing is written for a refused restart";
+    }
+}
+
+TEST(Restart, SigtermLeavesCheckpointAndResultsThatContinue) {
+    const fs::path dir = temp_dir("sigterm");
+    write_file(dir / "case.toml", small_coupled_case("sigterm"));
+    const fs::path out = dir / "stopped";
+    // Long enough to be stopped: 2 ms is 1,000 steps, outputs every 0.05 ms.
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        const std::string c = (dir / "case.toml").string(), o = out.string();
+        execl(ABRADE_EXE, ABRADE_EXE, "run", c.c_str(), "-q", "-o", o.c_str(), "--set",
+              "run.t_end=2ms", "--set", "output.vtk=false", static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // Wait until a few output rows are on disk, then ask it to stop.
+    const auto t0 = std::chrono::steady_clock::now();
+    auto rows = [&] {
+        const std::string s = read_file(out / "series.csv");
+        return std::count(s.begin(), s.end(), '\n');
+    };
+    while (rows() < 4 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_GE(rows(), 4) << "the run did not get going";
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+
+    const auto s = summary(out);
+    EXPECT_EQ(s["status"], "stopped");
+    EXPECT_EQ(s["stopped_by_signal"].get<int>(), SIGTERM);
+    const long stopped_at = s["steps"].get<long>();
+    EXPECT_LT(stopped_at, 1000);
+    EXPECT_EQ(stopped_at % 10, 0) << "stops on a coupling boundary";
+    const WearCheckpoint k = load_checkpoint(out / "checkpoint.h5");
+    EXPECT_EQ(k.step, stopped_at);
+    {
+        namespace h5 = abrade::viz::h5;
+        const auto f = h5::open_file((out / "results.h5").string());
+        const std::string csv = read_file(out / "series.csv");
+        EXPECT_EQ(h5::read_doubles(f, "series/time").size(),
+                  static_cast<size_t>(std::count(csv.begin(), csv.end(), '\n') - 1));
+    }
+    // It continues to the end from there.
+    const auto r = run_abrade("run " + (dir / "case.toml").string() + " -q -o " + out.string() +
+                              " --set run.t_end=2ms --set output.vtk=false --restart " +
+                              (out / "checkpoint.h5").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(summary(out)["status"], "completed");
+    EXPECT_EQ(summary(out)["steps"].get<long>(), 1000);
+}

@@ -1,0 +1,166 @@
+// results.h5 (issue 7): read back, its groups, units and values agree with the
+// run's own summary.json and series.csv; fields a scene does not compute are absent.
+#include "tests/cli/small_coupled_case.hpp"
+#include "tests/test_util.hpp"
+#include "viz/h5_handle.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <numeric>
+
+using namespace abrade::test;
+namespace fs = std::filesystem;
+namespace h5 = abrade::viz::h5;
+using abrade::viz::H5Handle;
+
+namespace {
+
+std::string unit_of(hid_t group, const std::string& dataset) {
+    const H5Handle d(H5Dopen2(group, dataset.c_str(), H5P_DEFAULT), H5Dclose, dataset);
+    return h5::get_attr_string(d, "unit");
+}
+
+double sum(const std::vector<int>& v) {
+    return std::accumulate(v.begin(), v.end(), 0.0);
+}
+
+// Column of series.csv by name.
+std::vector<double> csv_column(const fs::path& file, const std::string& name) {
+    std::istringstream in(read_file(file));
+    std::string line, cell;
+    std::getline(in, line);
+    std::istringstream header(line);
+    int index = -1;
+    for (int c = 0; std::getline(header, cell, ','); ++c)
+        if (cell == name) index = c;
+    std::vector<double> out;
+    while (std::getline(in, line)) {
+        std::istringstream row(line);
+        for (int c = 0; std::getline(row, cell, ','); ++c)
+            if (c == index) out.push_back(std::stod(cell));
+    }
+    return out;
+}
+
+} // namespace
+
+TEST(ResultsFile, CoupledRunReadsBackAgainstItsSummary) {
+    const fs::path dir = temp_dir("results_h5");
+    write_file(dir / "case.toml", small_coupled_case("results"));
+    const auto r = run_abrade("run " + (dir / "case.toml").string() + " -q -o " + dir.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto s = nlohmann::json::parse(read_file(dir / "summary.json"));
+
+    const H5Handle f = h5::open_file((dir / "results.h5").string());
+    EXPECT_EQ(h5::get_attr_string(f, "format"), "abrade-results");
+    EXPECT_EQ(h5::get_attr_string(f, "iterationEncoding"), "groupBased");
+    const H5Handle body = h5::open_group(f, "body");
+    EXPECT_EQ(h5::read_doubles(body, "radius").size(), s["n_elements"].get<size_t>());
+    EXPECT_EQ(h5::read_ints(body, "beam_ends").size(), 2 * s["n_beams"].get<size_t>());
+    EXPECT_EQ(unit_of(body, "radius"), "m");
+    const H5Handle sets = h5::open_group(body, "sets");
+    EXPECT_EQ(h5::read_ints(sets, "pressure_surface").size(),
+              s["sets"]["pressure_surface"].get<size_t>());
+
+    // One group per output step, named by step, with its time and dt.
+    const H5Handle data = h5::open_group(f, "data");
+    std::vector<long> steps;
+    for (const auto& name : h5::children(data))
+        steps.push_back(std::stol(name));
+    std::sort(steps.begin(), steps.end());
+    const std::vector<double> csv_time = csv_column(dir / "series.csv", "time_s");
+    ASSERT_EQ(steps.size(), csv_time.size());
+    EXPECT_EQ(steps.back(), s["steps"].get<long>());
+    for (size_t k = 0; k < steps.size(); ++k) {
+        const H5Handle g = h5::open_group(data, std::to_string(steps[k]));
+        EXPECT_NEAR(h5::get_attr(g, "time"), csv_time[k], 1e-12);
+        EXPECT_EQ(h5::get_attr(g, "dt"), s["dt_s"].get<double>());
+    }
+
+    // The last step: fields with their SI units, and counts that match the summary.
+    const H5Handle last = h5::open_group(data, std::to_string(steps.back()));
+    const H5Handle el = h5::open_group(last, "elements");
+    const H5Handle bm = h5::open_group(last, "beams");
+    const std::vector<std::pair<std::string, std::string>> element_units{
+        {"position", "m"},    {"velocity", "m/s"},
+        {"orientation", "-"}, {"angular_velocity", "rad/s"},
+        {"temperature", "K"}, {"third_body", "-"}};
+    for (const auto& [name, unit] : element_units)
+        EXPECT_EQ(unit_of(el, name), unit) << name;
+    for (const auto& [name, unit] : std::vector<std::pair<std::string, std::string>>{
+             {"von_mises", "Pa"}, {"normal_stress", "Pa"}, {"broken", "-"}, {"break_time", "s"}})
+        EXPECT_EQ(unit_of(bm, name), unit) << name;
+    EXPECT_EQ(h5::read_doubles(el, "position").size(), 3 * s["n_elements"].get<size_t>());
+    EXPECT_EQ(sum(h5::read_ints(bm, "broken")), s["broken_beams"].get<double>());
+    EXPECT_EQ(sum(h5::read_ints(el, "third_body")), s["third_body_count"].get<double>());
+    ASSERT_GT(s["broken_beams"].get<int>(), 0);
+    const auto temp = h5::read_doubles(el, "temperature");
+    EXPECT_NEAR(*std::max_element(temp.begin(), temp.end()) - 273.15,
+                csv_column(dir / "series.csv", "peak_temperature_C").back(), 1e-6);
+
+    // The series, in SI: m^3 and K where the summary says mm3 and C.
+    const H5Handle series = h5::open_group(f, "series");
+    EXPECT_EQ(unit_of(series, "wear_volume"), "m^3");
+    EXPECT_EQ(unit_of(series, "peak_temperature"), "K");
+    EXPECT_NEAR(h5::read_doubles(series, "wear_volume").back() * 1e9,
+                s["wear_volume_mm3"].get<double>(), 1e-12 * s["wear_volume_mm3"].get<double>());
+    const auto peak = h5::read_doubles(series, "peak_temperature");
+    EXPECT_NEAR(*std::max_element(peak.begin(), peak.end()) - 273.15,
+                s["peak_temperature_C"].get<double>(), 1e-9);
+    EXPECT_NEAR(h5::read_doubles(series, "isotherm_200C_height").back() * 1e6,
+                s["isotherm_200C_height_um"].get<double>(), 1e-9);
+    EXPECT_EQ(h5::read_doubles(series, "time").size(), steps.size());
+}
+
+TEST(ResultsFile, FieldsASceneDoesNotComputeAreAbsent) {
+    const fs::path dir = temp_dir("results_absent");
+    // Mechanics only: no temperature. Heat only: no motion, no beams' stress.
+    write_file(dir / "mech.toml", R"([body]
+shape = "cap"
+diameter = "100 um"
+top_radius = "40 um"
+element_radius = "4 um"
+[effects]
+list = ["beams", "plane_contact", "load"]
+[run]
+t_end = "0.01 ms"
+output_interval = "0.01 ms"
+)");
+    write_file(dir / "heat.toml", R"([body]
+shape = "cap"
+diameter = "100 um"
+top_radius = "40 um"
+element_radius = "4 um"
+[effects]
+list = ["conduction", "flux"]
+[thermal]
+flux = 1e8
+[run]
+t_end = "0.01 ms"
+output_interval = "0.01 ms"
+)");
+    for (const char* which : {"mech", "heat"}) {
+        const auto r = run_abrade("run " + (dir / (std::string(which) + ".toml")).string() +
+                                  " -q -o " + (dir / which).string());
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    {
+        const H5Handle f = h5::open_file((dir / "mech/results.h5").string());
+        const H5Handle el = h5::open_group(f, "data/0/elements");
+        EXPECT_TRUE(h5::exists(el, "velocity"));
+        EXPECT_FALSE(h5::exists(el, "temperature"));
+        EXPECT_FALSE(h5::exists(h5::open_group(f, "series"), "peak_temperature"));
+        EXPECT_TRUE(h5::exists(h5::open_group(f, "data/0/beams"), "von_mises"));
+    }
+    {
+        const H5Handle f = h5::open_file((dir / "heat/results.h5").string());
+        const H5Handle el = h5::open_group(f, "data/1/elements");
+        EXPECT_TRUE(h5::exists(el, "temperature"));
+        EXPECT_FALSE(h5::exists(el, "velocity"));
+        EXPECT_FALSE(h5::exists(el, "position")); // the elements do not move
+        EXPECT_TRUE(h5::children(h5::open_group(f, "data/1/beams")).empty());
+        EXPECT_EQ(unit_of(h5::open_group(f, "series"), "energy_in"), "J");
+    }
+}

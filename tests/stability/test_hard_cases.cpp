@@ -1,0 +1,222 @@
+// The stability suite (issue 9): hard cases from cases/stability/, each with what it
+// must show. A run either gives finite, trustworthy numbers or stops with exit
+// code 3 and a diagnosis; every number written stays finite.
+#include "tests/test_util.hpp"
+#include "viz/h5_handle.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+using namespace abrade::test;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct CaseRun {
+    CommandResult r;
+    fs::path dir;
+    json summary;
+};
+
+CaseRun run_case(const std::string& name, const std::string& extra = "") {
+    CaseRun out;
+    out.dir = temp_dir("stab_" + name);
+    out.r = run_abrade("run " + (source_dir() / "cases/stability" / (name + ".toml")).string() +
+                       " -q -o " + out.dir.string() + " " + extra);
+    if (fs::exists(out.dir / "summary.json"))
+        out.summary = json::parse(read_file(out.dir / "summary.json"));
+    return out;
+}
+
+// Every cell of series.csv parses to a finite number; every number in the summary
+// is finite (JSON has no NaN: nlohmann writes one as null, so no null either, but
+// for a wear onset that never came).
+void expect_all_finite(const CaseRun& run) {
+    std::istringstream in(read_file(run.dir / "series.csv"));
+    std::string line, cell;
+    std::getline(in, line);
+    int cells = 0;
+    while (std::getline(in, line)) {
+        std::istringstream row(line);
+        while (std::getline(row, cell, ',')) {
+            EXPECT_TRUE(std::isfinite(std::stod(cell))) << cell << " in " << line;
+            ++cells;
+        }
+    }
+    EXPECT_GT(cells, 0);
+    std::function<void(const json&, const std::string&)> walk = [&](const json& j,
+                                                                    const std::string& key) {
+        if (j.is_object())
+            for (const auto& [k, v] : j.items())
+                walk(v, k);
+        else if (j.is_array())
+            for (const auto& v : j)
+                walk(v, key);
+        else if (j.is_null()) {
+            EXPECT_EQ(key, "wear_onset_ms") << "null (a NaN?) at " << key;
+        } else if (j.is_number_float()) {
+            EXPECT_TRUE(std::isfinite(j.get<double>())) << key;
+        }
+    };
+    walk(run.summary, "");
+}
+
+} // namespace
+
+// 1. A step six times the critical estimate: caught, exit 3, element and time named.
+TEST(StabilitySuite, StepAboveCriticalStopsWithDiagnosis) {
+    const CaseRun run = run_case("step_above_critical");
+    EXPECT_EQ(run.r.exit_code, 3) << run.r.output;
+    for (const char* s :
+         {"above the critical estimate", "unstable integration", "fastest element", "at t = "})
+        EXPECT_NE(run.r.output.find(s), std::string::npos) << s << "\n" << run.r.output;
+    EXPECT_EQ(run.summary["status"], "numerical_failure");
+    EXPECT_NE(run.summary["error"].get<std::string>().find("unstable integration"),
+              std::string::npos);
+    expect_all_finite(run); // what was written before the failure
+}
+
+// 2. Stiffness contrast 1000: the step follows the stiff zone, the run ends quietly.
+TEST(StabilitySuite, StiffnessContrastOf1000StaysStable) {
+    const CaseRun run = run_case("stiffness_contrast");
+    ASSERT_EQ(run.r.exit_code, 0) << run.r.output;
+    // The step follows the stiff top: between that of a body stiff everywhere and,
+    // well below, that of a body soft everywhere (there the contacts set it).
+    const CaseRun stiff = run_case("stiffness_contrast", "--set micro.youngs_modulus_hot=4015e9");
+    const CaseRun soft = run_case("stiffness_contrast", "--set micro.youngs_modulus=4.015e9");
+    ASSERT_EQ(stiff.r.exit_code, 0) << stiff.r.output;
+    ASSERT_EQ(soft.r.exit_code, 0) << soft.r.output;
+    const double dt = run.summary["dt_s"];
+    EXPECT_GE(dt, stiff.summary["dt_s"].get<double>());
+    EXPECT_LT(dt, 0.5 * soft.summary["dt_s"].get<double>());
+    EXPECT_EQ(run.summary["status"], "completed");
+    expect_all_finite(run);
+}
+
+// 3. Tiny elements, a very stiff heat system: CVODE converges with steps far above
+// the explicit limit, its cost is reported, the energy balance holds.
+TEST(StabilitySuite, TinyElementsStiffThermalConverges) {
+    const CaseRun run = run_case("tiny_elements_thermal");
+    ASSERT_EQ(run.r.exit_code, 0) << run.r.output;
+    const double t_end = run.summary["t_end_s"], limit = run.summary["explicit_limit_s"];
+    const long steps = run.summary["cvode"]["steps"];
+    EXPECT_GT(run.summary["n_elements"].get<int>(), 4000);
+    EXPECT_LT(static_cast<double>(steps), 0.1 * t_end / limit)
+        << "CVODE steps against " << t_end / limit << " explicit steps";
+    EXPECT_TRUE(run.summary["stage_wall_s"].contains("thermal_solve"));
+    const double in = run.summary["energy_in_J"], stored = run.summary["enthalpy_J"];
+    EXPECT_NEAR(stored, in, 1e-3 * in);
+    expect_all_finite(run);
+}
+
+// 4. Heat past the property tables (last point 650 C): held constant outside, the run
+// goes on, finite, energy balanced.
+TEST(StabilitySuite, HeatPastThePropertyTables) {
+    const CaseRun run = run_case("heat_past_tables");
+    ASSERT_EQ(run.r.exit_code, 0) << run.r.output;
+    EXPECT_GT(run.summary["peak_temperature_C"].get<double>(), 2000.0);
+    const double in = run.summary["energy_in_J"], stored = run.summary["enthalpy_J"];
+    EXPECT_NEAR(stored, in, 1e-3 * in);
+    expect_all_finite(run);
+}
+
+// 5. A cascade: nearly every beam breaks; the third body keeps behaving.
+TEST(StabilitySuite, CascadeOfBreakingBeams) {
+    const CaseRun run = run_case("cascade");
+    ASSERT_EQ(run.r.exit_code, 0) << run.r.output;
+    const double n = run.summary["n_elements"], beams = run.summary["n_beams"];
+    EXPECT_GT(run.summary["broken_beams"].get<double>(), 0.9 * beams);
+    EXPECT_GT(run.summary["third_body_count"].get<double>(), 0.9 * n);
+    EXPECT_EQ(run.summary["escaped_elements"], 0) << "the loose elements stay together";
+    expect_all_finite(run);
+}
+
+// 6. Elements that fly off leave cleanly and are counted; the energy they carry
+// away came from the packing's overlaps (restitution 1), not from nowhere.
+TEST(StabilitySuite, ElementsThatFlyOffLeaveCleanly) {
+    const CaseRun run = run_case("fly_off");
+    ASSERT_EQ(run.r.exit_code, 0) << run.r.output;
+    const long escaped = run.summary["escaped_elements"];
+    EXPECT_GT(escaped, 10);
+    const double stored = run.summary["contact_energy_at_start_J"];
+    const double carried = run.summary["escaped_kinetic_energy_J"];
+    EXPECT_GT(carried, 0.0);
+    // What is still moving plus what left is at most what the overlaps held.
+    std::istringstream in(read_file(run.dir / "series.csv"));
+    std::string line, last;
+    while (std::getline(in, line))
+        last = line;
+    const double ke_now = std::stod(last.substr(last.rfind(',', last.rfind(',') - 1) + 1));
+    EXPECT_LE(carried + ke_now, 1.001 * stored);
+    EXPECT_EQ(std::stol(last.substr(last.rfind(',') + 1)), escaped) << "series counts them";
+    expect_all_finite(run);
+}
+
+// 7. Elements with no beams from the start: the run goes on; they are never wear.
+TEST(StabilitySuite, ElementsWithoutBeamsFromTheStart) {
+    const CaseRun run = run_case("element_without_beams");
+    ASSERT_EQ(run.r.exit_code, 0) << run.r.output;
+    EXPECT_GT(run.summary["elements_without_beams"].get<int>(), 0);
+    // A third-body element had beams: the count is at most those that had.
+    EXPECT_LE(run.summary["third_body_count"].get<int>(),
+              run.summary["n_elements"].get<int>() -
+                  run.summary["elements_without_beams"].get<int>());
+    EXPECT_LT(run.summary["thermal_energy_balance_error"].get<double>(), 1e-3);
+    expect_all_finite(run);
+}
+
+// 8. The coarsest coupling interval (1000 steps): the heat balance holds within 0.1 %.
+TEST(StabilitySuite, CoarsestCouplingIntervalKeepsTheHeatBalance) {
+    const CaseRun run = run_case("coarse_coupling");
+    ASSERT_EQ(run.r.exit_code, 0) << run.r.output;
+    EXPECT_EQ(run.summary["coupling_interval_steps"], 1000);
+    EXPECT_GE(run.summary["steps"].get<long>(), 5000) << "several intervals";
+    EXPECT_LT(run.summary["thermal_energy_balance_error"].get<double>(), 1e-3);
+    expect_all_finite(run);
+}
+
+// 9. CVODE out of steps: exit 3 with its diagnosis and the time.
+TEST(StabilitySuite, CvodeThatCannotFinishStopsWithItsDiagnosis) {
+    const CaseRun run = run_case("cvode_too_much_work");
+    EXPECT_EQ(run.r.exit_code, 3) << run.r.output;
+    EXPECT_NE(run.r.output.find("CV_TOO_MUCH_WORK"), std::string::npos) << run.r.output;
+    EXPECT_NE(run.r.output.find("CVODE failed at t = "), std::string::npos) << run.r.output;
+    EXPECT_EQ(run.summary["status"], "numerical_failure");
+    expect_all_finite(run);
+}
+
+// 10. A wide range of sizes: the step follows the smallest, the run stays stable.
+TEST(StabilitySuite, WideRangeOfElementSizes) {
+    const CaseRun run = run_case("wide_size_range");
+    ASSERT_EQ(run.r.exit_code, 0) << run.r.output;
+    const CaseRun narrow = run_case("wide_size_range", "--set body.dispersion=0.1");
+    ASSERT_EQ(narrow.r.exit_code, 0) << narrow.r.output;
+    EXPECT_LT(run.summary["dt_s"].get<double>(), 0.5 * narrow.summary["dt_s"].get<double>());
+    expect_all_finite(run);
+}
+
+// 11. A NaN in the state is caught within the step it appears (a test hook puts one
+// into a force), naming the field, the element and the time; what was written
+// before stays readable, results.h5 included.
+TEST(StabilitySuite, NanInTheStateIsCaughtInItsStep) {
+    const fs::path dir = temp_dir("stab_nan");
+    CaseRun run;
+    run.dir = dir;
+    run.r = run_command("ABRADE_TEST_INJECT_NAN=37 " + std::string(ABRADE_EXE) + " run " +
+                        (source_dir() / "cases/stability/cascade.toml").string() + " -q -o " +
+                        dir.string());
+    run.summary = json::parse(read_file(dir / "summary.json"));
+    EXPECT_EQ(run.r.exit_code, 3) << run.r.output;
+    const std::string want = "non-finite force (nan, ";
+    EXPECT_NE(run.r.output.find(want), std::string::npos) << run.r.output;
+    EXPECT_NE(run.r.output.find("(step 37)"), std::string::npos) << run.r.output;
+    EXPECT_NE(run.r.output.find("of element 145"), std::string::npos) << run.r.output;
+    EXPECT_EQ(run.summary["status"], "numerical_failure");
+    expect_all_finite(run);
+    namespace h5 = abrade::viz::h5;
+    const auto f = h5::open_file((dir / "results.h5").string());
+    EXPECT_GE(h5::read_doubles(f, "series/time").size(), 1u);
+}
