@@ -142,6 +142,9 @@ std::vector<KeySpec> make_keys() {
               "Convection coefficient on the convective parts."),
           0, kBig);
     add("thermal.ambient_temperature", T::Real, "degC", "20.0", "Ambient temperature.");
+    add("thermal.fixed_sets", T::StringList, "-", "[]",
+        "Sets whose elements are held at thermal.initial_temperature (a heat sink), e.g. "
+        "[\"pressure_surface\"] for the wheel side.");
     add("thermal.convective_parts", T::StringList, "-", "[]",
         "Boundary parts that convect; empty: the curved parts (sphere, rim, side).");
     range(add("thermal.contact_flux", T::Real, "W/m2", "384.3e6",
@@ -154,6 +157,10 @@ std::vector<KeySpec> make_keys() {
     range(add("thermal.macro_friction", T::Real, "-", "0.23",
               "friction_heating: mu of the tribometer (not mu_mu)."),
           0, 10);
+    add("thermal.solver", T::String, "-", "\"cvode\"",
+        "Time integrator of the temperatures: cvode (BDF, variable step, rtol/atol) or "
+        "explicit (forward Euler at 0.9 of its stability limit, for comparison).")
+        .choices = {"cvode", "explicit"};
     positive(add("thermal.rtol", T::Real, "-", "1e-5", "CVODE relative tolerance."));
     positive(add("thermal.atol", T::Real, "K", "1e-3", "CVODE absolute tolerance."));
     range(add("thermal.max_steps", T::Integer, "-", "500000",

@@ -23,6 +23,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace abrade::coupling {
@@ -111,8 +112,9 @@ nlohmann::json run_thermal_scene(const core::CaseFile& c, const core::Body& body
                                  bool quiet, nlohmann::json& stage_s) {
     const auto t_build = std::chrono::steady_clock::now();
     ThermalScene scene = build_thermal_scene(c, body, effects);
-    thermal::CvodeSolver cvode(
-        *scene.network, std::vector<double>(body.elements.size(), scene.initial), 0.0, scene.cvode);
+    const auto solver =
+        scene.make_solver(std::vector<double>(body.elements.size(), scene.initial), 0.0);
+    thermal::TemperatureSolver& cvode = *solver;
     core::FieldRegistry fields;
     fields.publish({"temperature",
                     "K",
@@ -166,7 +168,7 @@ nlohmann::json run_thermal_scene(const core::CaseFile& c, const core::Body& body
         last_power = power;
         row(t);
         progress.update(t / t_end, "t = " + std::to_string(t * 1e3) + " ms, " +
-                                       std::to_string(cvode.stats().steps) + " CVODE steps");
+                                       std::to_string(cvode.stats().steps) + " thermal steps");
         stopped = core::stop_requested();
     }
     progress.done();
@@ -183,7 +185,8 @@ nlohmann::json run_thermal_scene(const core::CaseFile& c, const core::Body& body
     m["heated_area_m2"] = scene.heated_area;
     m["energy_in_J"] = energy_in;
     m["enthalpy_J"] = scene.network->enthalpy(cvode.temperatures().data(), scene.initial);
-    m["cvode"] = to_json(st);
+    m["thermal_solver"] = scene.solver_name();
+    m[scene.solver_name()] = to_json(st);
     // What an explicit scheme would need: its stability limit at the start.
     const std::vector<double> t0(body.elements.size(), scene.initial);
     m["explicit_limit_s"] = scene.network->explicit_limit(t0.data());
@@ -216,6 +219,7 @@ RunResult run_case(const RunOptions& options) {
         progress.done("(" + std::to_string(body.elements.size()) + " elements)");
     }
     core::make_sets(c, body);
+    check_thermal_sets(c, body);
 
     // Validation is over: from here on the results directory is written.
     fs::create_directories(prep.out);
@@ -285,6 +289,9 @@ RunResult run_case(const RunOptions& options) {
     for (const auto& [key, value] : measures.items())
         s[key] = value;
     s["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    s["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB
     write_json_atomically(s, prep.out / "summary.json");
     return {prep.out, signal};
 }

@@ -79,6 +79,27 @@ void check_thermal_keys(const core::CaseFile& c, const core::Shape& shape,
         check_part(c, "thermal.convective_parts", shape, p);
 }
 
+void check_thermal_sets(const core::CaseFile& c, const core::Body& body) {
+    for (const std::string& name : c.strings("thermal.fixed_sets")) {
+        if (!body.sets.has(name)) {
+            std::string known;
+            for (const auto& n : body.sets.names())
+                known += (known.empty() ? "" : ", ") + n;
+            c.fail("thermal.fixed_sets",
+                   "no set named '" + name + "' (sets of this body: " + known + ")");
+        }
+        if (body.sets.get(name).empty())
+            c.fail("thermal.fixed_sets", "set '" + name + "' is empty");
+    }
+}
+
+std::unique_ptr<thermal::TemperatureSolver> ThermalScene::make_solver(std::vector<double> start,
+                                                                      double t0) const {
+    if (explicit_solver)
+        return std::make_unique<thermal::ExplicitSolver>(*network, std::move(start), t0);
+    return std::make_unique<thermal::CvodeSolver>(*network, std::move(start), t0, cvode);
+}
+
 ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body,
                                  const std::vector<std::string>& effects) {
     ThermalScene scene;
@@ -92,6 +113,7 @@ ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body
     scene.cvode.rtol = c.real("thermal.rtol");
     scene.cvode.max_steps = c.integer("thermal.max_steps");
     scene.cvode.atol = c.real("thermal.atol");
+    scene.explicit_solver = c.string("thermal.solver") == "explicit";
 
     if (has(effects, "flux")) {
         std::string part = c.string("thermal.flux_part");
@@ -123,6 +145,13 @@ ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body
                 scene.heated_area * body.elements.radius[i] * body.elements.radius[i] / sum_r2;
         scene.network->set_flux(c.real("thermal.flux"), std::move(area));
     }
+    check_thermal_sets(c, body);
+    std::vector<Index> fixed;
+    for (const std::string& name : c.strings("thermal.fixed_sets")) {
+        const auto& idx = body.sets.get(name);
+        fixed.insert(fixed.end(), idx.begin(), idx.end());
+    }
+    if (!fixed.empty()) scene.network->set_fixed(fixed);
     if (has(effects, "convection")) {
         auto parts = c.strings("thermal.convective_parts");
         if (parts.empty()) parts = curved_parts(body.shape);

@@ -5,6 +5,7 @@
 #include "core/body.hpp"
 #include "core/case_file.hpp"
 #include "thermal/cvode_solver.hpp"
+#include "thermal/explicit_solver.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +21,12 @@ struct ThermalScene {
     double heated_area = 0.0;  ///< m2
     double initial = 293.15;   ///< K
     thermal::CvodeSettings cvode;
+    bool explicit_solver = false; ///< thermal.solver = "explicit"
+    /// The scene's time integrator, starting from the given temperatures at t0.
+    std::unique_ptr<thermal::TemperatureSolver> make_solver(std::vector<double> start,
+                                                            double t0) const;
+    /// "cvode" or "explicit": the key of its statistics in summary.json.
+    const char* solver_name() const { return explicit_solver ? "explicit" : "cvode"; }
 };
 
 /// Checks the [thermal] and [material] keys against the body and builds the scene.
@@ -28,6 +35,10 @@ ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body
 /// Validation of the keys that needs no body (runs before packing).
 void check_thermal_keys(const core::CaseFile& c, const core::Shape& shape,
                         const std::vector<std::string>& effects);
+
+/// The sets the [thermal] keys name exist in the body and are not empty (after the
+/// sets are made, before anything is written).
+void check_thermal_sets(const core::CaseFile& c, const core::Body& body);
 
 /// CVODE's statistics as they go into summary.json.
 nlohmann::json to_json(const thermal::CvodeStats& st);

@@ -127,7 +127,7 @@ class WearScene {
     std::unique_ptr<CohesiveBeams> beams_;
     std::unique_ptr<WearContacts> contacts_;
     std::optional<ThermalScene> thermal_;
-    std::unique_ptr<thermal::CvodeSolver> cvode_;
+    std::unique_ptr<thermal::TemperatureSolver> cvode_; ///< CVODE or explicit
     long interval_ = 1;
     std::vector<double> e_table_t_;
     std::optional<thermal::PropertyTable> e_macro_, sigma_table_;
@@ -213,9 +213,8 @@ WearScene::WearScene(const core::CaseFile& c, core::Body& body,
     if (has_effect("conduction")) {
         thermal_.emplace(build_thermal_scene(c, body, effects_));
         if (beams_) thermal_->network->set_broken(beams_->broken());
-        cvode_ = std::make_unique<thermal::CvodeSolver>(
-            *thermal_->network, std::vector<double>(static_cast<size_t>(n_), thermal_->initial),
-            0.0, thermal_->cvode);
+        cvode_ = thermal_->make_solver(
+            std::vector<double>(static_cast<size_t>(n_), thermal_->initial), 0.0);
         power_.assign(static_cast<size_t>(n_), 0.0);
         peak_ = thermal_->initial;
     }
@@ -620,12 +619,11 @@ void WearScene::restore(const WearCheckpoint& k, const std::filesystem::path& fr
             beams_->set_strength(b, k.strength[b]);
         }
     }
-    contacts_->restore_list(k.x_at_rebuild, k.rebuilds);
+    contacts_->restore_list(k.x_at_rebuild, k.rebuilds, beams_.get());
     if (cvode_) {
         power_ = k.power;
         thermal_->network->set_power(power_);
-        cvode_ = std::make_unique<thermal::CvodeSolver>(*thermal_->network, k.temperature, k.time,
-                                                        thermal_->cvode);
+        cvode_ = thermal_->make_solver(k.temperature, k.time);
         cvode_->add_prior_stats(k.cvode);
         energy_in_ = k.energy_in;
     }
@@ -779,7 +777,8 @@ nlohmann::json WearScene::measures() const {
                                   beams_ ? &beams_->broken() : nullptr);
         m["thermal_wall_s"] = thermal_s_;
         m["coupling_interval_steps"] = interval_;
-        m["cvode"] = to_json(cvode_->stats());
+        m["thermal_solver"] = thermal_->solver_name();
+        m[thermal_->solver_name()] = to_json(cvode_->stats());
         // Energy balance of the heat: what came in against what is stored.
         const double stored =
             thermal_->network->enthalpy(cvode_->temperatures().data(), thermal_->initial);

@@ -24,7 +24,17 @@ Index WearContacts::beam_between(Index i, Index j, const CohesiveBeams* beams) c
     return -1;
 }
 
-void WearContacts::maybe_rebuild(const ElementState& s) {
+void WearContacts::rebuild(const std::vector<Vec3>& x, const CohesiveBeams* beams) {
+    list_ = core::build_neighbour_list(x, radius_, skin_);
+    entry_beam_.assign(list_.index.size(), -1);
+    const auto n = static_cast<Index>(radius_.size());
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i)
+        for (Index p = list_.offset[i]; p < list_.offset[i + 1]; ++p)
+            entry_beam_[static_cast<size_t>(p)] = beam_between(i, list_.index[p], beams);
+}
+
+void WearContacts::maybe_rebuild(const ElementState& s, const CohesiveBeams* beams) {
     double worst = 0.0;
     if (x_at_build_.size() == s.x.size())
         for (size_t i = 0; i < s.x.size(); ++i)
@@ -33,23 +43,23 @@ void WearContacts::maybe_rebuild(const ElementState& s) {
         worst = kInf;
     if (4.0 * worst <= skin_ * skin_) return;
     // Skin covers the adhesion range too.
-    list_ = core::build_neighbour_list(s.x, radius_, skin_);
+    rebuild(s.x, beams);
     x_at_build_ = s.x;
     ++rebuilds_;
 }
 
-void WearContacts::restore_list(std::vector<Vec3> x_at_build, long rebuilds) {
+void WearContacts::restore_list(std::vector<Vec3> x_at_build, long rebuilds,
+                                const CohesiveBeams* beams) {
     x_at_build_ = std::move(x_at_build);
     rebuilds_ = rebuilds;
-    if (pairs_ && x_at_build_.size() == radius_.size())
-        list_ = core::build_neighbour_list(x_at_build_, radius_, skin_);
+    if (pairs_ && x_at_build_.size() == radius_.size()) rebuild(x_at_build_, beams);
 }
 
 void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>& third,
                               const CohesiveBeams* beams) {
     const Index n = s.size();
     const double zeta = p_.damping_ratio(), k = p_.stiffness;
-    if (pairs_) maybe_rebuild(s);
+    if (pairs_) maybe_rebuild(s, beams);
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {
         Vec3 f = Vec3::Zero();
@@ -70,7 +80,8 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
                 f += (third[i] ? p_.friction_third : p_.friction) * fn * p_.sliding_direction;
         }
         if (pairs_) {
-            for (const Index j : list_.row(i)) {
+            for (Index p = list_.offset[i]; p < list_.offset[i + 1]; ++p) {
+                const Index j = list_.index[p];
                 const double rj = radius_[j];
                 const Vec3 d = s.x[j] - s.x[i];
                 const double dist = d.norm();
@@ -80,7 +91,7 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
                 // energy, and must not kick the pair apart when the beam goes.
                 double reach = ri + rj;
                 if (dist - reach >= p_.adhesion_range * r_eff) continue;
-                const Index beam = beam_between(i, j, beams);
+                const Index beam = entry_beam_[static_cast<size_t>(p)];
                 if (beam >= 0) {
                     if (!beams->broken()[beam]) continue;
                     reach = std::min(reach, beams->rest_length(beam));
@@ -112,16 +123,17 @@ double WearContacts::elastic_energy(const ElementState& s, const CohesiveBeams* 
     const double k = p_.stiffness;
     double e = 0.0;
     const Index n = s.size();
-    if (pairs_) maybe_rebuild(s);
+    if (pairs_) maybe_rebuild(s, beams);
     for (Index i = 0; i < n; ++i) {
         const double ri = radius_[i];
         if (plane_ && s.x[i].z() < ri) e += 0.5 * k * (ri - s.x[i].z()) * (ri - s.x[i].z());
         if (!pairs_) continue;
-        for (const Index j : list_.row(i)) {
+        for (Index p = list_.offset[i]; p < list_.offset[i + 1]; ++p) {
+            const Index j = list_.index[p];
             if (j < i) continue;
             const double gap = (s.x[j] - s.x[i]).norm() - ri - radius_[j];
             if (gap >= 0) continue;
-            const Index b = beam_between(i, j, beams);
+            const Index b = entry_beam_[static_cast<size_t>(p)];
             if (b >= 0 && !beams->broken()[b]) continue;
             e += 0.5 * k * gap * gap;
         }

@@ -31,18 +31,22 @@ class WearContacts {
     long rebuilds() const { return rebuilds_; }
     /// Positions at the last list rebuild; a restart rebuilds the same list from them.
     const std::vector<Vec3>& positions_at_rebuild() const { return x_at_build_; }
-    void restore_list(std::vector<Vec3> x_at_build, long rebuilds);
+    void restore_list(std::vector<Vec3> x_at_build, long rebuilds, const CohesiveBeams* beams);
 
   private:
     /// The beam joining i and j (intact or broken), or -1.
     Index beam_between(Index i, Index j, const CohesiveBeams* beams) const;
-    void maybe_rebuild(const ElementState& s);
+    void maybe_rebuild(const ElementState& s, const CohesiveBeams* beams);
+    void rebuild(const std::vector<Vec3>& x, const CohesiveBeams* beams);
 
     std::vector<double> radius_;
     ContactParams p_;
     bool plane_, friction_, pairs_, adhesion_;
     std::vector<double> plane_fn_;
     core::NeighbourList list_;
+    /// Per list entry, the beam joining the pair or -1: found once per rebuild, so
+    /// the force loop does not search the incidence of every pair every step.
+    std::vector<Index> entry_beam_;
     std::vector<Vec3> x_at_build_;
     double skin_ = 0.0;
     long rebuilds_ = 0;

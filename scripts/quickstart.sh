@@ -6,4 +6,4 @@ bash scripts/deps.sh
 bash scripts/build.sh
 case_file=${1:-cases/grain_coupled_wfa.toml}
 ./build/coupling/abrade run "$case_file" -o runs/main
-echo "results of $case_file are in $(pwd)/runs/main (summary.json, vtk/elements.pvd, vtk/beams.pvd)"
+echo "results of $case_file are in $(pwd)/runs/main (summary.json, series.csv, results.h5, checkpoint.h5, vtk/); plots: /usr/bin/python3 viz/scripts/plot_results.py runs/main"

@@ -1,6 +1,7 @@
 add_library(abrade_thermal
   conduction_test.cpp
   cvode_solver.cpp
+  explicit_solver.cpp
   property_table.cpp
   thermal_network.cpp
 )

@@ -3,6 +3,7 @@
 // SPGMR and a Jacobi preconditioner (the diagonal of I - gamma J). Every SUNDIALS
 // object is owned by an RAII handle. A CVODE failure throws NumericalError saying
 // when and why.
+#include "thermal/temperature_solver.hpp"
 #include "thermal/thermal_network.hpp"
 
 #include <memory>
@@ -17,40 +18,25 @@ struct CvodeSettings {
     long max_steps = 500000;
 };
 
-struct CvodeStats {
-    long steps = 0, rhs_evals = 0, linear_iterations = 0, preconditioner_setups = 0,
-         error_test_failures = 0, nonlinear_failures = 0, jtimes_evals = 0;
-    CvodeStats& operator+=(const CvodeStats& o) {
-        steps += o.steps;
-        rhs_evals += o.rhs_evals;
-        linear_iterations += o.linear_iterations;
-        preconditioner_setups += o.preconditioner_setups;
-        error_test_failures += o.error_test_failures;
-        nonlinear_failures += o.nonlinear_failures;
-        jtimes_evals += o.jtimes_evals;
-        return *this;
-    }
-};
-
-class CvodeSolver {
+class CvodeSolver final : public TemperatureSolver {
   public:
     CvodeSolver(const ThermalNetwork& network, std::vector<double> initial, double t0,
                 const CvodeSettings& settings);
-    ~CvodeSolver();
+    ~CvodeSolver() override;
     CvodeSolver(const CvodeSolver&) = delete;
     CvodeSolver& operator=(const CvodeSolver&) = delete;
 
     /// Advances to t_out; temperatures() then holds T(t_out).
-    void advance(double t_out);
+    void advance(double t_out) override;
     /// After the network's coefficients jumped (sources switched, beams broke):
     /// restart the BDF history from the current state.
-    void reinit();
-    const std::vector<double>& temperatures() const { return t_; }
-    double time() const { return time_; }
+    void reinit() override;
+    const std::vector<double>& temperatures() const override { return t_; }
+    double time() const override { return time_; }
     /// Statistics summed over every restart.
-    CvodeStats stats() const;
+    CvodeStats stats() const override;
     /// A run restarted from a checkpoint counts the work done before it.
-    void add_prior_stats(const CvodeStats& prior);
+    void add_prior_stats(const CvodeStats& prior) override;
 
   private:
     struct Impl;

@@ -4,6 +4,7 @@
 #include "core/packing.hpp"
 #include "mechanics/integrator.hpp"
 #include "mechanics/time_step.hpp"
+#include "mechanics/wear_contacts.hpp"
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -45,8 +46,6 @@ static void BM_BeamKernel(benchmark::State& state) {
     state.counters["beam_updates_per_s"] = benchmark::Counter(updates, benchmark::Counter::kIsRate);
     state.counters["per_core"] = benchmark::Counter(updates / static_cast<double>(state.range(0)),
                                                     benchmark::Counter::kIsRate);
-    state.counters["bytes_per_beam"] =
-        sizeof(Index) * 2 + sizeof(double) * 11 + sizeof(Vec3) * 5 + sizeof(Quat) + 1;
 }
 BENCHMARK(BM_BeamKernel)->Arg(1)->Arg(2)->UseRealTime();
 
@@ -75,5 +74,71 @@ static void BM_MechanicalStep(benchmark::State& state) {
                                                     benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MechanicalStep)->Arg(1)->Arg(2)->UseRealTime();
+
+// Contacts of the wear scene on the bottom-zone body: the plane, friction, pairs not
+// bonded (through the neighbour list) and adhesion, as every wear step runs them.
+static void BM_ContactForces(benchmark::State& state) {
+    omp_set_num_threads(static_cast<int>(state.range(0)));
+    const core::Body& b = bottom_zone();
+    ElementState s = ElementState::at_rest(b.elements, 1.62e13);
+    CohesiveBeams beams(b.beams, b.elements, BeamSection{});
+    WearContacts contacts(b.elements.radius, ContactParams{}, true, true, true, true);
+    std::vector<unsigned char> third(static_cast<size_t>(s.size()), 0);
+    for (Index i = 0; i < s.size(); i += 7)
+        third[i] = 1;
+    contacts.add_forces(s, third, &beams); // builds the list once
+    for (auto _ : state) {
+        contacts.add_forces(s, third, &beams);
+        benchmark::DoNotOptimize(s.f.data());
+    }
+    const double n = static_cast<double>(s.size()) * static_cast<double>(state.iterations());
+    state.counters["threads"] = static_cast<double>(state.range(0));
+    state.counters["element_updates_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+    state.counters["per_core"] =
+        benchmark::Counter(n / static_cast<double>(state.range(0)), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ContactForces)->Arg(1)->Arg(2)->UseRealTime();
+
+// The neighbour-list rebuild (grid, sorted rows, the bond of every listed pair).
+static void BM_ContactSearch(benchmark::State& state) {
+    omp_set_num_threads(static_cast<int>(state.range(0)));
+    const core::Body& b = bottom_zone();
+    const double skin = 0.3 * 2.9e-6;
+    for (auto _ : state) {
+        auto list = core::build_neighbour_list(b.elements.position, b.elements.radius, skin);
+        benchmark::DoNotOptimize(list.index.data());
+    }
+    state.counters["threads"] = static_cast<double>(state.range(0));
+    state.counters["rebuilds_per_s"] =
+        benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["elements"] = b.elements.size();
+}
+BENCHMARK(BM_ContactSearch)->Arg(1)->Arg(2)->UseRealTime();
+
+// Memory the mechanics hold per element and per beam, from the sizes of their arrays
+// (element state, and the beam arrays of CohesiveBeams with its incidence).
+static void BM_BytesPerElementAndBeam(benchmark::State& state) {
+    const core::Body& b = bottom_zone();
+    const ElementState s = ElementState::at_rest(b.elements, 1.62e13);
+    const CohesiveBeams beams(b.beams, b.elements, BeamSection{});
+    for (auto _ : state)
+        benchmark::DoNotOptimize(beams.size());
+    const double per_element =
+        static_cast<double>(s.x.size() * sizeof(Vec3) * 5 + s.q.size() * sizeof(Quat) +
+                            s.mass.size() * 16 + s.fixed.size() +
+                            b.elements.radius.size() * sizeof(double) * 1 +
+                            b.elements.position.size() * sizeof(Vec3)) /
+        static_cast<double>(s.size());
+    // CohesiveBeams: 2 ends, 10 doubles (l0, rb, e, nu, strength, vm, sigma, tau,
+    // break time, energy), 5 Vec3 (a_i, a_j, f_j, m_i, m_j), 1 Quat, 1 flag, and
+    // two incidence entries.
+    const double per_beam = 2 * sizeof(Index) + 10 * sizeof(double) + 5 * sizeof(Vec3) +
+                            sizeof(Quat) + 1 + 2 * sizeof(Index);
+    state.counters["bytes_per_element"] = per_element;
+    state.counters["bytes_per_beam"] = per_beam;
+    state.counters["elements"] = s.size();
+    state.counters["beams"] = beams.size();
+}
+BENCHMARK(BM_BytesPerElementAndBeam)->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -102,4 +102,40 @@ static void BM_ExplicitEulerAtLimit(benchmark::State& state) {
 }
 BENCHMARK(BM_ExplicitEulerAtLimit)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The conduction right-hand side (every beam's conductance at its mean temperature,
+// the sources and losses): what CVODE and explicit stepping both pay per evaluation.
+static void BM_ConductionRhs(benchmark::State& state) {
+    const Scene& s = scene();
+    std::vector<double> t(s.reference), rate(t.size());
+    for (auto _ : state) {
+        s.net->rhs(t.data(), rate.data());
+        benchmark::DoNotOptimize(rate.data());
+    }
+    const double n = static_cast<double>(t.size()) * static_cast<double>(state.iterations());
+    state.counters["elements"] = static_cast<double>(t.size());
+    state.counters["element_evals_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ConductionRhs);
+
+// One coupling interval of the wear scene: 10 mechanical steps of 0.53 us, then
+// CVODE over it after a restart of its history (rtol 1e-5), as the coupled run does.
+static void BM_CvodeInterval(benchmark::State& state) {
+    const Scene& s = scene();
+    CvodeSolver cv(*s.net, s.reference, 0.0, {1e-5, 1e-3, 100000});
+    double t = 0.0;
+    for (auto _ : state) {
+        t += 10 * 0.53e-6;
+        cv.advance(t);
+        cv.reinit();
+    }
+    const auto st = cv.stats();
+    state.counters["cvode_steps_per_interval"] =
+        static_cast<double>(st.steps) / static_cast<double>(state.iterations());
+    state.counters["rhs_per_interval"] =
+        static_cast<double>(st.rhs_evals) / static_cast<double>(state.iterations());
+    state.counters["intervals_per_s"] =
+        benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CvodeInterval)->Unit(benchmark::kMicrosecond);
+
 BENCHMARK_MAIN();

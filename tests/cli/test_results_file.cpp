@@ -164,3 +164,31 @@ output_interval = "0.01 ms"
         EXPECT_EQ(unit_of(h5::open_group(f, "series"), "energy_in"), "J");
     }
 }
+
+TEST(ResultsFile, FixedSetHoldsItsTemperature) {
+    const fs::path dir = temp_dir("results_fixed");
+    write_file(dir / "case.toml", R"([body]
+shape = "cap"
+diameter = "100 um"
+top_radius = "40 um"
+element_radius = "4 um"
+[effects]
+list = ["conduction", "flux"]
+[thermal]
+flux = 1e9
+flux_region = "patch"
+fixed_sets = ["pressure_surface"]
+[run]
+t_end = "0.2 ms"
+output_interval = "0.1 ms"
+)");
+    const auto r = run_abrade("run " + (dir / "case.toml").string() + " -q -o " + dir.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const H5Handle f = h5::open_file((dir / "results.h5").string());
+    const auto temp = h5::read_doubles(f, "data/2/elements/temperature");
+    const auto held = h5::read_ints(f, "body/sets/pressure_surface");
+    ASSERT_FALSE(held.empty());
+    for (const int i : held)
+        EXPECT_DOUBLE_EQ(temp[static_cast<size_t>(i)], 293.15) << "element " << i;
+    EXPECT_GT(*std::max_element(temp.begin(), temp.end()), 293.15 + 50.0);
+}

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Builds abrade with AddressSanitizer and UndefinedBehaviorSanitizer (ABRADE_SANITIZE)
+# in ./build-asan and runs the unit and verification tests under them. Any report
+# fails the test that triggered it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+# -O1: sanitizers want some optimisation to run at a useful speed, -g1 for the
+# stack traces; both keep the compile time of this second build short.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DABRADE_SANITIZE=ON \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DABRADE_BUILD_BENCH=OFF >/dev/null
+cmake --build build-asan -j"$(nproc)" >/dev/null
+export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir build-asan -j"$(nproc)" -L "unit|verification" --output-on-failure --timeout 1500

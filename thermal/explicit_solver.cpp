@@ -1,0 +1,38 @@
+#include "thermal/explicit_solver.hpp"
+
+#include "core/errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace abrade::thermal {
+
+ExplicitSolver::ExplicitSolver(const ThermalNetwork& network, std::vector<double> initial,
+                               double t0, double safety)
+    : net_(network), t_(std::move(initial)), rate_(t_.size()), time_(t0), safety_(safety) {}
+
+void ExplicitSolver::advance(double t_out) {
+    if (t_out <= time_) return;
+    const double dt = safety_ * net_.explicit_limit(t_.data());
+    const double span = t_out - time_;
+    const auto n = std::max<long>(1, static_cast<long>(std::ceil(span / std::min(dt, span))));
+    const double h = span / static_cast<double>(n); // equal steps that land on t_out
+    for (long k = 0; k < n; ++k) {
+        net_.rhs(t_.data(), rate_.data());
+        for (size_t i = 0; i < t_.size(); ++i)
+            t_[i] += h * rate_[i];
+    }
+    stats_.steps += n;
+    stats_.rhs_evals += n;
+    for (size_t i = 0; i < t_.size(); ++i)
+        if (!std::isfinite(t_[i])) {
+            std::ostringstream os;
+            os << "explicit thermal step: temperature of element " << i << " is " << t_[i]
+               << " at t = " << t_out << " s";
+            throw NumericalError(os.str());
+        }
+    time_ = t_out;
+}
+
+} // namespace abrade::thermal

@@ -1,0 +1,30 @@
+#pragma once
+// Forward Euler for the conduction network at a fraction of its stability limit,
+// the limit taken anew at the start of every advance (capacities and conductivities
+// follow the temperatures). For comparison with CVODE: explicit stepping needs no
+// linear algebra but takes steps of the order of the smallest element's diffusion
+// time, so tiny elements make it expensive (thermal.solver = "explicit").
+#include "thermal/temperature_solver.hpp"
+#include "thermal/thermal_network.hpp"
+
+namespace abrade::thermal {
+
+class ExplicitSolver final : public TemperatureSolver {
+  public:
+    ExplicitSolver(const ThermalNetwork& network, std::vector<double> initial, double t0,
+                   double safety = 0.9);
+    void advance(double t_out) override;
+    void reinit() override {}
+    const std::vector<double>& temperatures() const override { return t_; }
+    double time() const override { return time_; }
+    CvodeStats stats() const override { return stats_; }
+    void add_prior_stats(const CvodeStats& prior) override { stats_ += prior; }
+
+  private:
+    const ThermalNetwork& net_;
+    std::vector<double> t_, rate_;
+    double time_, safety_;
+    CvodeStats stats_;
+};
+
+} // namespace abrade::thermal

@@ -1,0 +1,41 @@
+#pragma once
+// What a scene needs of a time integrator for the element temperatures: advance to
+// a time, restart after the coefficients jumped, the temperatures, its statistics.
+// Two implementations: CVODE (BDF, cvode_solver.hpp), the default, and forward
+// Euler at 0.9 of its stability limit (explicit_solver.hpp), to measure one
+// against the other (thermal.solver).
+#include <vector>
+
+namespace abrade::thermal {
+
+struct CvodeStats {
+    long steps = 0, rhs_evals = 0, linear_iterations = 0, preconditioner_setups = 0,
+         error_test_failures = 0, nonlinear_failures = 0, jtimes_evals = 0;
+    CvodeStats& operator+=(const CvodeStats& o) {
+        steps += o.steps;
+        rhs_evals += o.rhs_evals;
+        linear_iterations += o.linear_iterations;
+        preconditioner_setups += o.preconditioner_setups;
+        error_test_failures += o.error_test_failures;
+        nonlinear_failures += o.nonlinear_failures;
+        jtimes_evals += o.jtimes_evals;
+        return *this;
+    }
+};
+
+class TemperatureSolver {
+  public:
+    virtual ~TemperatureSolver() = default;
+    /// Advances to t_out; temperatures() then holds T(t_out). Throws NumericalError.
+    virtual void advance(double t_out) = 0;
+    /// After the network's coefficients jumped (sources switched, beams broke).
+    virtual void reinit() = 0;
+    virtual const std::vector<double>& temperatures() const = 0;
+    virtual double time() const = 0;
+    /// Steps and right-hand-side evaluations (and, for CVODE, its other counters).
+    virtual CvodeStats stats() const = 0;
+    /// A run restarted from a checkpoint counts the work done before it.
+    virtual void add_prior_stats(const CvodeStats& prior) = 0;
+};
+
+} // namespace abrade::thermal
