@@ -93,11 +93,13 @@ std::vector<KeySpec> make_keys() {
         "(Tangential Friction), pair_contact (elements not bonded), adhesion (third body), "
         "load (pressure surface), two_zone (the paper's zones). Heat: conduction, flux, "
         "convection, contact_flux (flux density over the elements touching the workpiece), "
-        "friction_heating (friction power into them). Coupling: temperature_stiffness "
+        "friction_heating (friction power into them), contact_conduction (heat through "
+        "element contacts that no intact beam joins, G = 2 K a). Coupling: temperature_stiffness "
         "(E_mu follows E(T)), temperature_strength (sigma_f follows its table).")
         .choices = {"adhesion",
                     "beams",
                     "conduction",
+                    "contact_conduction",
                     "contact_flux",
                     "convection",
                     "failure",

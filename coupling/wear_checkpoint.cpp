@@ -138,6 +138,7 @@ void save_checkpoint(const WearCheckpoint& c, const fs::path& file) {
         put_long(m, "escaped_count", c.escaped_count);
         h5::set_attr(m, "escaped_energy", c.escaped_energy);
         h5::set_attr(m, "contact_energy_at_start", c.stored0);
+        put_long(m, "conducting_contacts_max", c.conducting_contacts_max);
         put(m, "series", c.series.values());
         put_long(m, "series_columns", static_cast<long>(c.series.columns().size()));
         put(m, "vtk_times", c.vtk_times);
@@ -211,6 +212,7 @@ WearCheckpoint load_checkpoint(const fs::path& file) {
         c.escaped_count = get_long(m, "escaped_count");
         c.escaped_energy = h5::get_attr(m, "escaped_energy");
         c.stored0 = h5::get_attr(m, "contact_energy_at_start");
+        c.conducting_contacts_max = get_long(m, "conducting_contacts_max");
         c.series.set_values(h5::read_doubles(m, "series"));
         c.vtk_times = h5::read_doubles(m, "vtk_times");
     } catch (const InputError&) {

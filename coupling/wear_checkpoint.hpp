@@ -48,6 +48,7 @@ struct WearCheckpoint {
            peak = 0.0;
     long third_count = 0, broken_count = 0, escaped_count = 0;
     double escaped_energy = 0.0, stored0 = 0.0;
+    long conducting_contacts_max = 0;
     core::SeriesTable series;
     std::vector<double> vtk_times;
 };

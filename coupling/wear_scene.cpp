@@ -36,7 +36,7 @@ bool is_mechanical(const std::string& e) {
     return e == "beams" || e == "failure" || e == "plane_contact" || e == "friction" ||
            e == "pair_contact" || e == "adhesion" || e == "load" || e == "two_zone" ||
            e == "temperature_stiffness" || e == "temperature_strength" || e == "contact_flux" ||
-           e == "friction_heating";
+           e == "friction_heating" || e == "contact_conduction";
 }
 
 void check_wear_keys(const core::CaseFile& c, const core::Shape& shape,
@@ -57,6 +57,8 @@ void check_wear_keys(const core::CaseFile& c, const core::Shape& shape,
     need("contact_flux", "plane_contact", "heat enters where elements touch the workpiece");
     need("friction_heating", "plane_contact", "friction power comes from the contact forces");
     need("contact_flux", "conduction", "heat has nowhere to go");
+    need("contact_conduction", "pair_contact", "it conducts through the element contacts");
+    need("contact_conduction", "conduction", "it is a path of heat conduction");
     need("friction_heating", "conduction", "heat has nowhere to go");
     for (const char* e : {"temperature_stiffness", "temperature_strength"})
         if (has(effects, "two_zone") && has(effects, e))
@@ -108,6 +110,7 @@ class WearScene {
     bool has_effect(const std::string& e) const { return has(effects_, e); }
     void update_beams();
     void heat_input();
+    void contact_conductance();
     void forces();
     void tear_off(double t);
     void guard(long step, double t);
@@ -143,6 +146,7 @@ class WearScene {
     Index escaped_count_ = 0, without_beams_ = 0;
     long inject_nan_step_ = -1; ///< test hook ABRADE_TEST_INJECT_NAN=STEP
     double energy_in_ = 0.0;
+    Index conducting_contacts_max_ = 0;
     double stored0_ = 0.0; ///< elastic energy in the contacts at t = 0 (packing overlaps)
     std::vector<int> intact_;
     core::FieldRegistry fields_;
@@ -394,6 +398,17 @@ void WearScene::heat_input() {
     thermal_->network->set_power(power_);
 }
 
+// Contacts that conduct over the next interval (effect contact_conduction): every
+// touching pair no intact beam joins, contact radius a = sqrt(R_eff overlap).
+void WearScene::contact_conductance() {
+    if (!has_effect("contact_conduction")) return;
+    std::vector<thermal::ThermalNetwork::ContactPair> pairs;
+    for (const auto& t : contacts_->touching_pairs(s_, beams_.get()))
+        pairs.push_back({t.i, t.j, std::sqrt(t.r_eff * t.overlap)});
+    thermal_->network->set_contacts(pairs);
+    conducting_contacts_max_ = std::max(conducting_contacts_max_, thermal_->network->contacts());
+}
+
 void WearScene::forces() {
     for (Index i = 0; i < n_; ++i) {
         s_.f[i] = load_[i];
@@ -563,6 +578,7 @@ WearCheckpoint WearScene::snapshot() const {
     k.escaped_count = escaped_count_;
     k.escaped_energy = escaped_energy_;
     k.stored0 = stored0_;
+    k.conducting_contacts_max = conducting_contacts_max_;
     k.series = series_;
     if (vtk_) k.vtk_times = vtk_->times();
     return k;
@@ -624,6 +640,7 @@ void WearScene::restore(const WearCheckpoint& k, const std::filesystem::path& fr
         power_ = k.power;
         thermal_->network->set_power(power_);
         cvode_ = thermal_->make_solver(k.temperature, k.time);
+        contact_conductance(); // from the restored positions and list, as at the boundary
         cvode_->add_prior_stats(k.cvode);
         energy_in_ = k.energy_in;
     }
@@ -638,6 +655,7 @@ void WearScene::restore(const WearCheckpoint& k, const std::filesystem::path& fr
     escaped_count_ = static_cast<Index>(k.escaped_count);
     escaped_energy_ = k.escaped_energy;
     stored0_ = k.stored0;
+    conducting_contacts_max_ = static_cast<Index>(k.conducting_contacts_max);
     series_.set_values(k.series.values());
     restarted_from_ = std::filesystem::absolute(from).string();
     restart_step_ = k.step;
@@ -663,6 +681,7 @@ int WearScene::run(const WearSceneIo& io) {
         stored0_ = contacts_->elastic_energy(s_, beams_.get());
         forces();
         heat_input();
+        contact_conductance();
         update_beams();
         output(0.0);
     }
@@ -697,6 +716,7 @@ int WearScene::run(const WearSceneIo& io) {
                 const double p1 = thermal_->network->boundary_power(temp);
                 energy_in_ += 0.5 * (p0 + p1) * (t - t_prev);
                 heat_input();
+                contact_conductance();
                 cvode_->reinit(); // the sources jumped: restart the BDF history
                 update_beams();
                 thermal_s_ +=
@@ -787,6 +807,7 @@ nlohmann::json WearScene::measures() const {
         m["thermal_energy_balance_error"] =
             energy_in_ != 0.0 ? std::abs(stored - energy_in_) / std::abs(energy_in_) : 0.0;
     }
+    if (has_effect("contact_conduction")) m["conducting_contacts_max"] = conducting_contacts_max_;
     m["escaped_elements"] = escaped_count_;
     m["escaped_kinetic_energy_J"] = escaped_energy_;
     m["contact_energy_at_start_J"] = stored0_;

@@ -141,6 +141,28 @@ double WearContacts::elastic_energy(const ElementState& s, const CohesiveBeams* 
     return e;
 }
 
+std::vector<WearContacts::Touch> WearContacts::touching_pairs(const ElementState& s,
+                                                              const CohesiveBeams* beams) const {
+    std::vector<Touch> out;
+    if (!pairs_ || list_.offset.empty()) return out;
+    const Index n = s.size();
+    for (Index i = 0; i < n; ++i)
+        for (Index p = list_.offset[i]; p < list_.offset[i + 1]; ++p) {
+            const Index j = list_.index[p];
+            if (j < i) continue;
+            double reach = radius_[i] + radius_[j];
+            const Index b = entry_beam_[static_cast<size_t>(p)];
+            if (b >= 0) {
+                if (!beams->broken()[b]) continue;
+                reach = std::min(reach, beams->rest_length(b));
+            }
+            const double overlap = reach - (s.x[j] - s.x[i]).norm();
+            if (overlap > 0)
+                out.push_back({i, j, overlap, radius_[i] * radius_[j] / (radius_[i] + radius_[j])});
+        }
+    return out;
+}
+
 Index WearContacts::touching() const {
     Index count = 0;
     for (const double fn : plane_fn_)

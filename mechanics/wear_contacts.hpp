@@ -24,6 +24,13 @@ class WearContacts {
     /// Normal force of each element on the workpiece at the last add_forces (N).
     const std::vector<double>& plane_normal_force() const { return plane_fn_; }
     Index touching() const;
+    /// Pairs in contact now that no intact beam joins (i < j), with their overlap (m)
+    /// and effective radius (m), in list order.
+    struct Touch {
+        Index i, j;
+        double overlap, r_eff;
+    };
+    std::vector<Touch> touching_pairs(const ElementState& s, const CohesiveBeams* beams) const;
     /// Elastic energy in the contacts now (1/2 k overlap^2 over overlapping pairs not
     /// bonded by an intact beam, and against the plane): a packing's small overlaps
     /// hold some, which the energy watch counts as available.

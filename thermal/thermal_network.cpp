@@ -41,6 +41,26 @@ void ThermalNetwork::set_fixed(const std::vector<Index>& elements) {
         fixed_[i] = 1;
 }
 
+void ThermalNetwork::set_contacts(const std::vector<ContactPair>& pairs) {
+    const auto n = static_cast<size_t>(size());
+    std::vector<std::vector<std::pair<Index, double>>> rows(n);
+    for (const ContactPair& c : pairs) {
+        rows[static_cast<size_t>(c.i)].emplace_back(c.j, 2.0 * c.radius);
+        rows[static_cast<size_t>(c.j)].emplace_back(c.i, 2.0 * c.radius);
+    }
+    c_offset_.assign(n + 1, 0);
+    c_other_.clear();
+    c_width_.clear();
+    for (size_t e = 0; e < n; ++e) {
+        std::sort(rows[e].begin(), rows[e].end());
+        for (const auto& [other, width] : rows[e]) {
+            c_other_.push_back(other);
+            c_width_.push_back(width);
+        }
+        c_offset_[e + 1] = static_cast<Index>(c_other_.size());
+    }
+}
+
 void ThermalNetwork::rhs(const double* t, double* rate) const {
     const Index n = size();
 #pragma omp parallel for schedule(static)
@@ -58,6 +78,13 @@ void ThermalNetwork::rhs(const double* t, double* rate) const {
             q += conductance(k, t[e], t[other]) * (t[other] - t[e]);
             ++conducting;
         }
+        if (!c_offset_.empty())
+            for (Index p = c_offset_[e]; p < c_offset_[e + 1]; ++p) {
+                const Index other = c_other_[p];
+                q += material_.conductivity(0.5 * (t[e] + t[other])) * c_width_[p] *
+                     (t[other] - t[e]);
+                ++conducting;
+            }
         // Heat enters only elements that can pass it on: a torn-off element (or a
         // rattler) takes no flux, else it would heat without bound.
         if (conducting > 0) {
@@ -84,6 +111,9 @@ void ThermalNetwork::jacobian_diagonal(const double* t, double* diag) const {
             const Index other = i_[k] == e ? j_[k] : i_[k];
             g += conductance(k, t[e], t[other]);
         }
+        if (!c_offset_.empty())
+            for (Index p = c_offset_[e]; p < c_offset_[e + 1]; ++p)
+                g += material_.conductivity(0.5 * (t[e] + t[c_other_[p]])) * c_width_[p];
         if (!convection_area_.empty()) g += h_ * convection_area_[e];
         diag[e] = -g / capacity(e, t[e]);
     }

@@ -37,6 +37,15 @@ class ThermalNetwork {
     void set_power(std::vector<double> power) { power_ = std::move(power); }
     /// Beams that no longer conduct (broken); empty: all conduct.
     void set_broken(std::span<const unsigned char> broken) { broken_ = broken; }
+    /// Element pairs in contact that conduct (effect contact_conduction), each with
+    /// its contact radius a: G = 2 K(T_ij) a (Batchelor and O'Brien, a small dry
+    /// contact between spheres of the same material). Replaces the previous set.
+    struct ContactPair {
+        Index i, j;
+        double radius; ///< m, contact radius a
+    };
+    void set_contacts(const std::vector<ContactPair>& pairs);
+    Index contacts() const { return static_cast<Index>(c_other_.size() / 2); }
 
     void rhs(const double* temperature, double* rate) const;
     /// Diagonal of d(rate)/dT with the coefficients frozen at T (for the preconditioner).
@@ -61,7 +70,7 @@ class ThermalNetwork {
     bool connected(Index e) const {
         for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p)
             if (broken_.empty() || !broken_[inc_.beam[p]]) return true;
-        return false;
+        return !c_offset_.empty() && c_offset_[e + 1] > c_offset_[e];
     }
 
   private:
@@ -74,6 +83,10 @@ class ThermalNetwork {
     std::vector<double> flux_area_, convection_area_, power_;
     std::vector<unsigned char> fixed_;
     std::span<const unsigned char> broken_;
+    /// Conducting contacts per element (both directions, other end in increasing
+    /// order, so every element gathers in a fixed order): 2a of each.
+    std::vector<Index> c_offset_, c_other_;
+    std::vector<double> c_width_;
 };
 
 /// Elements on each part of the shape's boundary: those whose surface comes within

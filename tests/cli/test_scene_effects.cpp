@@ -1,6 +1,7 @@
 // Only what the scene calls for: a thermal-only case publishes (so allocates) no
 // mechanics field and builds no contact search; a mechanics-only case carries no
 // temperature.
+#include "tests/cli/small_coupled_case.hpp"
 #include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -50,4 +51,28 @@ TEST(SceneEffects, MechanicsOnlyHasNoTemperature) {
     EXPECT_FALSE(s.contains("peak_temperature_C"));
     EXPECT_FALSE(s.contains("cvode"));
     EXPECT_EQ(s["contact_rebuilds"].get<int>(), 0); // no pair_contact: no neighbour search
+}
+
+// Contact conduction is an effect: asked for, heat crosses the contacts that no
+// intact beam joins (reported), the heat balance still holds; not asked, nothing.
+TEST(SceneEffects, ContactConductionOnlyWhenAsked) {
+    const auto dir = abrade::test::temp_dir("contact_conduction");
+    std::string text = abrade::test::small_coupled_case("contact_conduction");
+    abrade::test::write_file(dir / "without.toml", text);
+    const std::string effects = "\"temperature_strength\"]";
+    text.replace(text.find(effects), effects.size(),
+                 "\"temperature_strength\", \"contact_conduction\"]");
+    abrade::test::write_file(dir / "with.toml", text);
+    for (const char* name : {"with", "without"}) {
+        const auto r =
+            abrade::test::run_abrade("run " + (dir / (std::string(name) + ".toml")).string() +
+                                     " -q -o " + (dir / name).string());
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    const auto with = nlohmann::json::parse(abrade::test::read_file(dir / "with/summary.json"));
+    const auto without =
+        nlohmann::json::parse(abrade::test::read_file(dir / "without/summary.json"));
+    EXPECT_GT(with["conducting_contacts_max"].get<int>(), 0);
+    EXPECT_FALSE(without.contains("conducting_contacts_max"));
+    EXPECT_LT(with["thermal_energy_balance_error"].get<double>(), 1e-3);
 }

@@ -173,3 +173,32 @@ TEST(HeatClosedForm, LumpedCoolingByConvection) {
         EXPECT_NEAR(mean - ambient, want - ambient, 0.02 * (want - ambient));
     }
 }
+
+// Contact conduction (effect contact_conduction): two elements with no beam, in
+// contact over a radius a, exchange heat through G = 2 K a; the difference of their
+// temperatures decays as exp(-G (1/C_0 + 1/C_1) t) and their heat is kept.
+TEST(HeatClosedForm, ContactConductanceBetweenTwoElements) {
+    const double r = 3e-6, a = 0.5e-6;
+    core::Body b;
+    b.shape.kind = core::ShapeKind::Box;
+    b.shape.size = Vec3(4 * r, 2 * r, 2 * r);
+    b.elements.radius = {r, r};
+    b.elements.position = {Vec3(r, r, r), Vec3(2.9 * r, r, r)};
+    ThermalNetwork net(b, constant_alumina(), calibrated_ratio());
+    EXPECT_FALSE(net.connected(0));
+    net.set_contacts({{0, 1, a}});
+    EXPECT_TRUE(net.connected(0));
+    EXPECT_EQ(net.contacts(), 1);
+    const double c0 = net.capacity(0, kT0), c1 = net.capacity(1, kT0);
+    const double g = 2.0 * 37.0 * a, rate = g * (1.0 / c0 + 1.0 / c1);
+    CvodeSolver cv(net, {kT0 + 100.0, kT0}, 0.0, {1e-9, 1e-9, 500000});
+    for (const double t : {0.5 / rate, 1.0 / rate, 3.0 / rate}) {
+        cv.advance(t);
+        const auto& temp = cv.temperatures();
+        EXPECT_NEAR(temp[0] - temp[1], 100.0 * std::exp(-rate * t), 1e-4 * 100.0);
+        EXPECT_NEAR(c0 * temp[0] + c1 * temp[1], c0 * (kT0 + 100.0) + c1 * kT0, 1e-9 * c0 * kT0);
+    }
+    net.set_contacts({});
+    EXPECT_EQ(net.contacts(), 0);
+    EXPECT_FALSE(net.connected(1));
+}
