@@ -147,13 +147,13 @@ TEST(Restart, SigtermLeavesCheckpointAndResultsThatContinue) {
     const fs::path dir = temp_dir("sigterm");
     write_file(dir / "case.toml", small_coupled_case("sigterm"));
     const fs::path out = dir / "stopped";
-    // Long enough to be stopped: 2 ms is 1,000 steps, outputs every 0.05 ms.
+    // Long enough to be stopped: 20 ms is 10,000 steps, outputs every 0.05 ms.
     const pid_t pid = fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
         const std::string c = (dir / "case.toml").string(), o = out.string();
         execl(ABRADE_EXE, ABRADE_EXE, "run", c.c_str(), "-q", "-o", o.c_str(), "--set",
-              "run.t_end=2ms", "--set", "output.vtk=false", static_cast<char*>(nullptr));
+              "run.t_end=20ms", "--set", "output.vtk=false", static_cast<char*>(nullptr));
         _exit(127);
     }
     // Wait until a few output rows are on disk, then ask it to stop.
@@ -175,7 +175,7 @@ TEST(Restart, SigtermLeavesCheckpointAndResultsThatContinue) {
     EXPECT_EQ(s["status"], "stopped");
     EXPECT_EQ(s["stopped_by_signal"].get<int>(), SIGTERM);
     const long stopped_at = s["steps"].get<long>();
-    EXPECT_LT(stopped_at, 1000);
+    EXPECT_LT(stopped_at, 10000);
     EXPECT_EQ(stopped_at % 10, 0) << "stops on a coupling boundary";
     const WearCheckpoint k = load_checkpoint(out / "checkpoint.h5");
     EXPECT_EQ(k.step, stopped_at);
@@ -188,9 +188,9 @@ TEST(Restart, SigtermLeavesCheckpointAndResultsThatContinue) {
     }
     // It continues to the end from there.
     const auto r = run_abrade("run " + (dir / "case.toml").string() + " -q -o " + out.string() +
-                              " --set run.t_end=2ms --set output.vtk=false --restart " +
+                              " --set run.t_end=20ms --set output.vtk=false --restart " +
                               (out / "checkpoint.h5").string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(summary(out)["status"], "completed");
-    EXPECT_EQ(summary(out)["steps"].get<long>(), 1000);
+    EXPECT_EQ(summary(out)["steps"].get<long>(), 10000);
 }
