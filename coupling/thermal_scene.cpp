@@ -145,8 +145,7 @@ ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body
                 scene.heated_area * body.elements.radius[i] * body.elements.radius[i] / sum_r2;
         scene.network->set_flux(c.real("thermal.flux"), std::move(area));
     }
-    check_thermal_sets(c, body);
-    std::vector<Index> fixed;
+    std::vector<Index> fixed; // the sets exist and are not empty: check_thermal_sets
     for (const std::string& name : c.strings("thermal.fixed_sets")) {
         const auto& idx = body.sets.get(name);
         fixed.insert(fixed.end(), idx.begin(), idx.end());

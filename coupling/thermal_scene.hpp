@@ -29,7 +29,8 @@ struct ThermalScene {
     const char* solver_name() const { return explicit_solver ? "explicit" : "cvode"; }
 };
 
-/// Checks the [thermal] and [material] keys against the body and builds the scene.
+/// Checks the [thermal] and [material] keys against the body and builds the scene
+/// (the sets it names were checked by check_thermal_sets, before anything was written).
 ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body,
                                  const std::vector<std::string>& effects);
 /// Validation of the keys that needs no body (runs before packing).

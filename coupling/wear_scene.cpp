@@ -108,6 +108,13 @@ class WearScene {
 
   private:
     bool has_effect(const std::string& e) const { return has(effects_, e); }
+    /// The effects, sorted, comma separated: what a checkpoint must match.
+    std::string joined_effects() const {
+        std::string out;
+        for (const auto& e : effects_)
+            out += (out.empty() ? "" : ",") + e;
+        return out;
+    }
     void update_beams();
     void heat_input();
     void contact_conductance();
@@ -462,16 +469,15 @@ void WearScene::guard(long step, double t) {
            << ") of element " << i << " at t = " << t << " s (step " << step << ")";
         throw NumericalError(os.str());
     };
+    double load_power = 0.0;
     for (Index i = 0; i < n_; ++i) {
         fail_if(!s_.f[i].allFinite(), "force", i, s_.f[i]);
         fail_if(!s_.torque[i].allFinite(), "torque", i, s_.torque[i]);
         fail_if(!s_.x[i].allFinite(), "position", i, s_.x[i]);
         fail_if(!s_.v[i].allFinite(), "velocity", i, s_.v[i]);
         fail_if(!s_.w[i].allFinite(), "angular velocity", i, s_.w[i]);
-    }
-    double load_power = 0.0;
-    for (Index i = 0; i < n_; ++i)
         load_power += load_[i].dot(s_.v[i]);
+    }
     work_ += dt_ * std::abs(load_power);
     if (step % 10 != 0 && step != n_steps_) return;
     const double ke = s_.kinetic_energy();
@@ -537,8 +543,7 @@ WearCheckpoint WearScene::snapshot() const {
     WearCheckpoint k;
     k.body_hash =
         body_hash(body_.elements.radius, body_.elements.position, body_.beams.i, body_.beams.j);
-    for (const auto& e : effects_)
-        k.effects += (k.effects.empty() ? "" : ",") + e;
+    k.effects = joined_effects();
     k.dt = dt_;
     k.step = step_;
     k.time = static_cast<double>(step_) * dt_;
@@ -589,9 +594,7 @@ void WearScene::restore(const WearCheckpoint& k, const std::filesystem::path& fr
     if (k.body_hash !=
         body_hash(body_.elements.radius, body_.elements.position, body_.beams.i, body_.beams.j))
         refuse("restart: the checkpoint was written for another body (packing keys differ)");
-    std::string effects;
-    for (const auto& e : effects_)
-        effects += (effects.empty() ? "" : ",") + e;
+    const std::string effects = joined_effects();
     if (k.effects != effects)
         refuse("restart: the checkpoint's effects [" + k.effects + "] differ from the case's [" +
                effects + "]");

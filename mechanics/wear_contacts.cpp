@@ -24,6 +24,14 @@ Index WearContacts::beam_between(Index i, Index j, const CohesiveBeams* beams) c
     return -1;
 }
 
+double WearContacts::contact_reach(Index i, Index j, Index p, const CohesiveBeams* beams) const {
+    const double reach = radius_[i] + radius_[j];
+    const Index b = entry_beam_[static_cast<size_t>(p)];
+    if (b < 0) return reach;
+    if (!beams->broken()[b]) return -1.0;
+    return std::min(reach, beams->rest_length(b));
+}
+
 void WearContacts::rebuild(const std::vector<Vec3>& x, const CohesiveBeams* beams) {
     list_ = core::build_neighbour_list(x, radius_, skin_);
     entry_beam_.assign(list_.index.size(), -1);
@@ -86,16 +94,9 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
                 const Vec3 d = s.x[j] - s.x[i];
                 const double dist = d.norm();
                 const double r_eff = ri * rj / (ri + rj);
-                // A pair whose beam broke touches at its packed distance when that was
-                // shorter than R_i + R_j: the packing's small overlaps are not stored
-                // energy, and must not kick the pair apart when the beam goes.
-                double reach = ri + rj;
-                if (dist - reach >= p_.adhesion_range * r_eff) continue;
-                const Index beam = entry_beam_[static_cast<size_t>(p)];
-                if (beam >= 0) {
-                    if (!beams->broken()[beam]) continue;
-                    reach = std::min(reach, beams->rest_length(beam));
-                }
+                if (dist - (ri + rj) >= p_.adhesion_range * r_eff) continue;
+                const double reach = contact_reach(i, j, p, beams);
+                if (reach < 0) continue;
                 const double gap = dist - reach;
                 const bool sticky = adhesion_ && (third[i] || third[j]);
                 if (gap >= 0 && !(sticky && gap < p_.adhesion_range * r_eff)) continue;
@@ -122,22 +123,14 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
 double WearContacts::elastic_energy(const ElementState& s, const CohesiveBeams* beams) {
     const double k = p_.stiffness;
     double e = 0.0;
-    const Index n = s.size();
-    if (pairs_) maybe_rebuild(s, beams);
-    for (Index i = 0; i < n; ++i) {
-        const double ri = radius_[i];
-        if (plane_ && s.x[i].z() < ri) e += 0.5 * k * (ri - s.x[i].z()) * (ri - s.x[i].z());
-        if (!pairs_) continue;
-        for (Index p = list_.offset[i]; p < list_.offset[i + 1]; ++p) {
-            const Index j = list_.index[p];
-            if (j < i) continue;
-            const double gap = (s.x[j] - s.x[i]).norm() - ri - radius_[j];
-            if (gap >= 0) continue;
-            const Index b = entry_beam_[static_cast<size_t>(p)];
-            if (b >= 0 && !beams->broken()[b]) continue;
-            e += 0.5 * k * gap * gap;
+    if (plane_)
+        for (Index i = 0; i < s.size(); ++i) {
+            const double overlap = radius_[i] - s.x[i].z();
+            if (overlap > 0) e += 0.5 * k * overlap * overlap;
         }
-    }
+    if (pairs_) maybe_rebuild(s, beams);
+    for (const Touch& t : touching_pairs(s, beams))
+        e += 0.5 * k * t.overlap * t.overlap;
     return e;
 }
 
@@ -150,12 +143,8 @@ std::vector<WearContacts::Touch> WearContacts::touching_pairs(const ElementState
         for (Index p = list_.offset[i]; p < list_.offset[i + 1]; ++p) {
             const Index j = list_.index[p];
             if (j < i) continue;
-            double reach = radius_[i] + radius_[j];
-            const Index b = entry_beam_[static_cast<size_t>(p)];
-            if (b >= 0) {
-                if (!beams->broken()[b]) continue;
-                reach = std::min(reach, beams->rest_length(b));
-            }
+            const double reach = contact_reach(i, j, p, beams);
+            if (reach < 0) continue;
             const double overlap = reach - (s.x[j] - s.x[i]).norm();
             if (overlap > 0)
                 out.push_back({i, j, overlap, radius_[i] * radius_[j] / (radius_[i] + radius_[j])});

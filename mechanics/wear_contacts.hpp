@@ -44,6 +44,11 @@ class WearContacts {
     /// The beam joining i and j (intact or broken), or -1.
     Index beam_between(Index i, Index j, const CohesiveBeams* beams) const;
     void maybe_rebuild(const ElementState& s, const CohesiveBeams* beams);
+    /// Centre distance at which the pair (i, j) of list entry p touches, or -1 when an
+    /// intact beam joins them. A pair whose beam broke touches at its packed distance
+    /// when that was shorter than R_i + R_j: the packing's small overlaps are not
+    /// stored energy, and must not kick the pair apart when the beam goes.
+    double contact_reach(Index i, Index j, Index p, const CohesiveBeams* beams) const;
     void rebuild(const std::vector<Vec3>& x, const CohesiveBeams* beams);
 
     std::vector<double> radius_;
