@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ABRADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ABRADE_BUILD_TESTS "Build the test suite" ON)
 option(ABRADE_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(ABRADE_NATIVE "Compile for this machine's processor (-march=native); OFF for a portable binary" ON)
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)

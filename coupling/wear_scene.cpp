@@ -417,6 +417,7 @@ void WearScene::contact_conductance() {
 }
 
 void WearScene::forces() {
+#pragma omp parallel for schedule(static)
     for (Index i = 0; i < n_; ++i) {
         s_.f[i] = load_[i];
         s_.torque[i].setZero();
@@ -485,7 +486,7 @@ void WearScene::guard(long step, double t) {
     for (Index i = 0; i < n_; ++i)
         if (s_.mass[i] * s_.v[i].squaredNorm() > s_.mass[worst] * s_.v[worst].squaredNorm())
             worst = i;
-    const double strain = beams_ ? beams_->strain_energy() : 0.0;
+    const double strain = beams_ ? beams_->strain_energy(s_) : 0.0;
     // Friction and contacts can only feed so much: an explicit instability grows
     // without bound, far past what the load has done.
     const double bound = 100.0 * (work_ + stored0_ + total_load_ * 1e-6) + 1e-9;
@@ -535,6 +536,8 @@ void WearScene::output(double t) {
     series_.add_row(series_row(t));
     series_.write_csv_row(csv_, series_.rows() - 1);
     csv_.flush();
+    // The force kernel keeps no stresses; the published beam fields ask for them.
+    if (beams_ && (vtk_ || results_)) beams_->update_stress(s_);
     if (vtk_) vtk_->write(t, body_, fields_, s_.x);
     if (results_) results_->write_step(step_, t, dt_, fields_, s_.x);
 }

@@ -36,19 +36,30 @@ class CohesiveBeams {
     CohesiveBeams(const core::BeamStore& beams, const core::ElementStore& elements,
                   const BeamSection& section);
 
-    Index size() const { return static_cast<Index>(i_.size()); }
-    /// Adds beam forces and torques into s.f and s.torque (which the caller zeroed).
+    Index size() const { return static_cast<Index>(hot_.size()); }
+    /// Adds beam forces and torques into s.f and s.torque (which the caller set).
     /// Per-beam results go to per-beam arrays in parallel; each element then sums its
     /// own beams in a fixed order, so the result does not depend on the thread count.
+    /// When some beam has a finite strength, it also notes the intact beams whose von
+    /// Mises stress now exceeds their strength, for apply_failure.
     void add_forces(ElementState& s);
-    /// Elastic energy stored in the intact beams at the last add_forces.
-    double strain_energy() const;
-    /// Breaks every intact beam whose von Mises stress exceeds its strength; returns
-    /// the beams that broke now, in increasing index. Strength +inf: unbreakable.
+    /// Breaks the beams the last add_forces found over their strength (a strength
+    /// set after that call counts from the next one); returns them in increasing
+    /// index.
     std::vector<Index> apply_failure(double time);
 
-    void set_youngs_modulus(Index k, double e) { e_[k] = e; }
-    void set_strength(Index k, double s) { strength_[k] = s; }
+    /// Elastic energy stored in the intact beams in state s (computed on demand).
+    double strain_energy(const ElementState& s) const;
+    /// Fills von_mises(), normal_stress() and shear_stress() for state s; broken
+    /// beams read zero. Only outputs ask for them, so the force kernel never
+    /// stores them and a run that publishes no stress never allocates them.
+    void update_stress(const ElementState& s);
+    const std::vector<double>& von_mises() const { return sigma_vm_; }
+    const std::vector<double>& normal_stress() const { return sigma_; }
+    const std::vector<double>& shear_stress() const { return tau_; }
+
+    void set_youngs_modulus(Index k, double e);
+    void set_strength(Index k, double s);
     /// For a restart: the failure state as a checkpoint holds it.
     void restore_failure(std::vector<unsigned char> broken, std::vector<double> break_time);
 
@@ -57,13 +68,10 @@ class CohesiveBeams {
 
     const std::vector<Index>& first() const { return i_; }
     const std::vector<Index>& second() const { return j_; }
-    const std::vector<double>& von_mises() const { return sigma_vm_; }
-    const std::vector<double>& normal_stress() const { return sigma_; }
-    const std::vector<double>& shear_stress() const { return tau_; }
     const std::vector<unsigned char>& broken() const { return broken_; }
     const std::vector<double>& break_time() const { return break_time_; }
     double section_radius(Index k) const { return rb_[k]; }
-    double rest_length(Index k) const { return l0_[k]; }
+    double rest_length(Index k) const { return hot_[k].l0; }
     /// Largest axial and bending stiffness of beam k, for the time-step estimate.
     struct Stiffness {
         double axial, shear, coupling, bending, bending_far, torsion;
@@ -71,17 +79,38 @@ class CohesiveBeams {
     Stiffness stiffness(Index k) const;
     /// Beams of each element, in increasing beam index.
     const core::Incidence& incidence() const { return inc_; }
+    /// Bytes held by the arrays of this object (capacities), for the memory figures.
+    std::size_t memory_bytes() const;
 
   private:
-    /// A broken beam carries nothing: its stresses and energy read zero.
-    void clear_stress(Index k) { sigma_vm_[k] = sigma_[k] = tau_[k] = energy_[k] = 0.0; }
-    std::vector<Index> i_, j_;
-    std::vector<double> l0_, rb_, e_, nu_;
-    std::vector<Vec3> a_i_, a_j_; ///< rest direction in each end's frame
-    std::vector<Quat> q0_;        ///< rest relative rotation q_j^-1 q_i (identity for a new body)
-    std::vector<double> strength_, sigma_vm_, sigma_, tau_, break_time_, energy_;
+    /// What the force kernel reads of a beam, in one 64-byte line: the ends, the
+    /// rest length, the axial, bending and torsional stiffness factors (E A, 2 E I,
+    /// G J: set_youngs_modulus keeps them) and the rest direction.
+    struct alignas(64) Hot {
+        Index i, j;
+        double l0, ea, two_ei, gj;
+        Vec3 a; ///< rest direction in both ends' frames (both start at identity)
+    };
+    /// What it writes: the force on j and the moments on i and j.
+    struct Load {
+        Vec3 fj, mi, mj;
+    };
+    template <bool kCheckStrength> void forces(ElementState& s);
+    /// A broken beam carries nothing: its loads (kept at zero, so the gather needs no
+    /// test) and stresses read zero.
+    void clear(Index k);
+
+    std::vector<Hot> hot_;
+    std::vector<Load> load_;
+    std::vector<Index> i_, j_; ///< ends, for callers (the kernel reads hot_)
+    std::vector<double> rb_, e_, nu_, strength_, break_time_; ///< section radius, E_mu, ...
+    std::vector<double> sigma_vm_, sigma_, tau_;              ///< only after update_stress
     std::vector<unsigned char> broken_;
-    std::vector<Vec3> fj_, mi_, mj_; ///< per-beam force on j, moments on i and j
+    Index breakable_ = 0;                  ///< beams with a finite strength
+    std::vector<std::vector<Index>> over_; ///< per thread: beams over strength
+    /// Per element, in the order of inc_: 2 k + 1 if the element is beam k's second
+    /// end, 2 k if its first.
+    std::vector<Index> gather_;
     core::Incidence inc_;
 };
 

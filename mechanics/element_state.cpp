@@ -42,4 +42,10 @@ Vec3 ElementState::angular_momentum() const {
     return l;
 }
 
+std::size_t ElementState::memory_bytes() const {
+    const auto bytes = [](const auto& a) { return a.capacity() * sizeof(a[0]); };
+    return bytes(x) + bytes(v) + bytes(q) + bytes(w) + bytes(f) + bytes(torque) + bytes(mass) +
+           bytes(inertia) + bytes(fixed);
+}
+
 } // namespace abrade::mechanics

@@ -33,6 +33,8 @@ struct ElementState {
     Vec3 linear_momentum() const;
     /// About the origin: sum m x x v + I w.
     Vec3 angular_momentum() const;
+    /// Bytes held by the arrays (capacities), for the memory figures.
+    std::size_t memory_bytes() const;
 };
 
 } // namespace abrade::mechanics

@@ -40,6 +40,15 @@ void kick_drift(ElementState& s, const IntegratorSettings& settings) {
     }
 }
 
+void clear_forces(ElementState& s) {
+    const Index n = s.size();
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+        s.f[i].setZero();
+        s.torque[i].setZero();
+    }
+}
+
 void kick(ElementState& s, const IntegratorSettings& settings) {
     const double h = 0.5 * settings.dt;
     const Index n = s.size();

@@ -19,6 +19,8 @@ struct IntegratorSettings {
 
 /// First half kick and drift: v, w by half a step; x, q by a full step.
 void kick_drift(ElementState& s, const IntegratorSettings& settings);
+/// Sets every force and torque to zero, for the next force evaluation.
+void clear_forces(ElementState& s);
 /// Second half kick with the new forces.
 void kick(ElementState& s, const IntegratorSettings& settings);
 

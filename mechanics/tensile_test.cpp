@@ -37,10 +37,7 @@ TensileResult virtual_tensile_test(const core::Body& sample, const BeamSection& 
     }
     IntegratorSettings settings{0.5 * critical_time_step(s, &beams, 0.0).dt, 0.7};
     auto forces = [&] {
-        for (auto& f : s.f)
-            f.setZero();
-        for (auto& t : s.torque)
-            t.setZero();
+        clear_forces(s);
         beams.add_forces(s);
     };
     forces();

@@ -1,5 +1,11 @@
 include(GoogleTest)
 
+# ctest runs as many tests at once as there are cores (-j in scripts/test.sh), so
+# each test runs on one OpenMP thread: two-thread tests on a busy 2-core machine
+# spin in libgomp's barriers and ran several times slower. Tests about threads
+# (cli_determinism, the benchmarks) set their own count.
+set(ABRADE_TEST_ENV "OMP_NUM_THREADS=1")
+
 # abrade_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, its
 # tests registered with ctest under the label, run from the repository root.
 function(abrade_test name label)
@@ -15,6 +21,7 @@ function(abrade_test name label)
   endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        PROPERTIES LABELS ${label} TIMEOUT ${T_TIMEOUT}
+                                  ENVIRONMENT ${ABRADE_TEST_ENV}
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -59,10 +59,7 @@ static void BM_MechanicalStep(benchmark::State& state) {
         v = Vec3(1e-4, 0, 0);
     for (auto _ : state) {
         kick_drift(s, settings);
-        for (auto& f : s.f)
-            f.setZero();
-        for (auto& t : s.torque)
-            t.setZero();
+        clear_forces(s);
         beams.add_forces(s);
         kick(s, settings);
     }
@@ -123,17 +120,13 @@ static void BM_BytesPerElementAndBeam(benchmark::State& state) {
     const CohesiveBeams beams(b.beams, b.elements, BeamSection{});
     for (auto _ : state)
         benchmark::DoNotOptimize(beams.size());
+    // The body's own element arrays (radius, reference position) count too.
     const double per_element =
-        static_cast<double>(s.x.size() * sizeof(Vec3) * 5 + s.q.size() * sizeof(Quat) +
-                            s.mass.size() * 16 + s.fixed.size() +
-                            b.elements.radius.size() * sizeof(double) * 1 +
+        static_cast<double>(s.memory_bytes() + b.elements.radius.size() * sizeof(double) +
                             b.elements.position.size() * sizeof(Vec3)) /
         static_cast<double>(s.size());
-    // CohesiveBeams: 2 ends, 10 doubles (l0, rb, e, nu, strength, vm, sigma, tau,
-    // break time, energy), 5 Vec3 (a_i, a_j, f_j, m_i, m_j), 1 Quat, 1 flag, and
-    // two incidence entries.
-    const double per_beam = 2 * sizeof(Index) + 10 * sizeof(double) + 5 * sizeof(Vec3) +
-                            sizeof(Quat) + 1 + 2 * sizeof(Index);
+    const double per_beam =
+        static_cast<double>(beams.memory_bytes()) / static_cast<double>(beams.size());
     state.counters["bytes_per_element"] = per_element;
     state.counters["bytes_per_beam"] = per_beam;
     state.counters["elements"] = s.size();

@@ -6,7 +6,7 @@ abrade_test(cli_scene_effects unit SOURCES test_scene_effects.cpp LIBS nlohmann_
 add_dependencies(cli_scene_effects abrade)
 add_test(NAME plot_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_script.sh
                                    $<TARGET_FILE:abrade> ${PROJECT_SOURCE_DIR})
-set_tests_properties(plot_script PROPERTIES LABELS unit TIMEOUT 300)
+set_tests_properties(plot_script PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT ${ABRADE_TEST_ENV})
 abrade_test(cli_determinism unit SOURCES test_thread_determinism.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_determinism abrade)
 abrade_test(cli_restart unit SOURCES test_restart.cpp
@@ -22,7 +22,7 @@ add_test(NAME study_small
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/study.py
                  ${PROJECT_SOURCE_DIR}/cases/study/small_coupled.toml --small
                  --out ${CMAKE_BINARY_DIR}/study_small --abrade $<TARGET_FILE:abrade>)
-set_tests_properties(study_small PROPERTIES LABELS unit TIMEOUT 600)
+set_tests_properties(study_small PROPERTIES LABELS unit TIMEOUT 600 ENVIRONMENT ${ABRADE_TEST_ENV})
 add_test(NAME study_full
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/study.py
                  ${PROJECT_SOURCE_DIR}/cases/paper/wfa_bridge.toml

@@ -130,13 +130,36 @@ TEST(BeamClosedForm, VonMisesStress) {
     const double strain = 2e-4;
     p.s.x[1] = Vec3((1 + strain) * p.length(), 0, 0);
     beams.add_forces(p.s);
+    beams.update_stress(p.s);
     expect_rel(beams.normal_stress()[0], kE * strain, 1e-9);
     expect_rel(beams.von_mises()[0], kE * strain, 1e-9);
+    // A strength counts from the next force evaluation on.
     beams.set_strength(0, 0.5 * kE * strain);
+    EXPECT_TRUE(beams.apply_failure(0.5e-6).empty());
+    beams.add_forces(p.s);
     EXPECT_EQ(beams.apply_failure(1e-6), std::vector<Index>{0});
     EXPECT_EQ(beams.broken()[0], 1);
     EXPECT_DOUBLE_EQ(beams.break_time()[0], 1e-6);
+    beams.add_forces(p.s);
     EXPECT_TRUE(beams.apply_failure(2e-6).empty()); // stays broken, counted once
+    beams.update_stress(p.s);
+    EXPECT_EQ(beams.von_mises()[0], 0.0); // a broken beam carries nothing
+}
+
+// Just under its strength a beam holds; just over, it breaks.
+TEST(BeamClosedForm, BreaksOnlyAboveItsStrength) {
+    Pair p;
+    CohesiveBeams beams(p.store, p.elements, {kRatio, kE, kNu});
+    p.s.x[1] = Vec3((1 + 2e-4) * p.length(), 0, 0);
+    beams.add_forces(p.s);
+    beams.update_stress(p.s);
+    const double vm = beams.von_mises()[0];
+    beams.set_strength(0, vm * (1 + 1e-12));
+    beams.add_forces(p.s);
+    EXPECT_TRUE(beams.apply_failure(1e-6).empty());
+    beams.set_strength(0, vm * (1 - 1e-12));
+    beams.add_forces(p.s);
+    EXPECT_EQ(beams.apply_failure(2e-6), std::vector<Index>{0});
 }
 
 TEST(BeamClosedForm, ObjectiveUnderLargeRigidRotation) {

@@ -37,7 +37,7 @@ struct Sample {
             t.setZero();
         beams->add_forces(s);
     }
-    double energy() const { return s.kinetic_energy() + beams->strain_energy(); }
+    double energy() const { return s.kinetic_energy() + beams->strain_energy(s); }
 };
 } // namespace
 
