@@ -44,11 +44,14 @@ void WearContacts::rebuild(const std::vector<Vec3>& x, const CohesiveBeams* beam
 
 void WearContacts::maybe_rebuild(const ElementState& s, const CohesiveBeams* beams) {
     double worst = 0.0;
-    if (x_at_build_.size() == s.x.size())
-        for (size_t i = 0; i < s.x.size(); ++i)
+    if (x_at_build_.size() == s.x.size()) {
+        const Index n = s.size();
+#pragma omp parallel for schedule(static) reduction(max : worst)
+        for (Index i = 0; i < n; ++i)
             worst = std::max(worst, (s.x[i] - x_at_build_[i]).squaredNorm());
-    else
+    } else {
         worst = kInf;
+    }
     if (4.0 * worst <= skin_ * skin_) return;
     // Skin covers the adhesion range too.
     rebuild(s.x, beams);
@@ -90,13 +93,14 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
         if (pairs_) {
             for (Index p = list_.offset[i]; p < list_.offset[i + 1]; ++p) {
                 const Index j = list_.index[p];
+                // Most listed pairs are joined by an intact beam: skip them first.
+                const double reach = contact_reach(i, j, p, beams);
+                if (reach < 0) continue;
                 const double rj = radius_[j];
                 const Vec3 d = s.x[j] - s.x[i];
                 const double dist = d.norm();
                 const double r_eff = ri * rj / (ri + rj);
                 if (dist - (ri + rj) >= p_.adhesion_range * r_eff) continue;
-                const double reach = contact_reach(i, j, p, beams);
-                if (reach < 0) continue;
                 const double gap = dist - reach;
                 const bool sticky = adhesion_ && (third[i] || third[j]);
                 if (gap >= 0 && !(sticky && gap < p_.adhesion_range * r_eff)) continue;

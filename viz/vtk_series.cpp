@@ -50,7 +50,10 @@ void write_polydata(vtkPolyData* poly, const std::filesystem::path& file) {
     w->SetInputData(poly);
     w->SetDataModeToAppended();
     w->EncodeAppendedDataOff();
-    w->SetCompressorTypeToZLib();
+    // LZ4: zlib took two thirds of a coupled run's wall time writing these files;
+    // LZ4 compresses several times faster (files somewhat larger) and ParaView and
+    // VTK's readers read it.
+    w->SetCompressorTypeToLZ4();
     if (w->Write() != 1) throw std::runtime_error("cannot write " + file.string());
 }
 

@@ -52,7 +52,7 @@ TEST(VtkSeries, ElementsAndBeamsReadBack) {
     EXPECT_EQ(third->GetTuple1(1), 0.0);
     const std::string raw = test::read_file(dir / "elements_000001.vtp");
     EXPECT_NE(raw.find("format=\"appended\""), std::string::npos);
-    EXPECT_NE(raw.find("vtkZLibDataCompressor"), std::string::npos);
+    EXPECT_NE(raw.find("vtkLZ4DataCompressor"), std::string::npos);
 
     vtkNew<vtkXMLPolyDataReader> beams;
     beams->SetFileName((dir / "beams_000000.vtp").c_str());
