@@ -1,9 +1,13 @@
 #include "mechanics/cohesive_beams.hpp"
 
+#include "mechanics/beam_kernel_avx2.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <stdexcept>
 
 namespace abrade::mechanics {
@@ -25,7 +29,8 @@ template <class Hot>
     k.n = k.d / k.len;
     k.axial = b.ea * ((k.len - b.l0) / b.l0); // tension > 0
 
-    const Vec3 ei = s.q[b.i] * b.a, ej = s.q[b.j] * b.a;
+    const Vec3 a(b.a[0], b.a[1], b.a[2]);
+    const Vec3 ei = s.q[b.i] * a, ej = s.q[b.j] * a;
     k.phi_i = k.n.cross(ei);
     k.phi_j = k.n.cross(ej);
     k.kb = b.two_ei / k.len;
@@ -81,7 +86,8 @@ CohesiveBeams::CohesiveBeams(const core::BeamStore& beams, const core::ElementSt
         b.l0 = beams.length0[k];
         rb_[k] = section.radius_ratio * 0.5 * (elements.radius[b.i] + elements.radius[b.j]);
         // Elements start with the identity orientation: one rest direction for both.
-        b.a = (elements.position[b.j] - elements.position[b.i]).normalized();
+        const Vec3 a = (elements.position[b.j] - elements.position[b.i]).normalized();
+        std::copy(a.data(), a.data() + 3, b.a);
     }
     for (Index k = 0; k < size(); ++k)
         set_youngs_modulus(k, section.youngs_modulus);
@@ -109,10 +115,115 @@ void CohesiveBeams::set_strength(Index k, double s) {
     strength_[k] = s;
 }
 
-// One parallel region: each thread computes its block of beams, waits for the
-// others (the loop's barrier), then sums the beams of its block of elements.
+template <bool kCheckStrength>
+void CohesiveBeams::loads_of_one(const ElementState& s, Index k, std::vector<Index>* over) {
+    const Hot& b = hot_[k];
+    const Kinematics m = kinematics(b, s);
+    Load& l = load_[k];
+    l.fj = -m.axial * m.n + m.d.cross(m.mi + m.mj) / (m.len * m.len);
+    l.mi = m.mi + m.torsion * m.n;
+    l.mj = m.mj - m.torsion * m.n;
+    if constexpr (kCheckStrength)
+        if (stress(m, rb_[k]).von_mises > strength_[k]) over->push_back(k);
+}
+
+template <bool kCheckStrength>
+void CohesiveBeams::loads_of_four(const ElementState& s, Index k0, std::vector<Index>* over) {
+#if defined(__AVX2__)
+    using namespace avx2;
+    static_assert(sizeof(Hot) == 64 && offsetof(Hot, l0) == 8 && offsetof(Hot, a) == 40);
+    static_assert(sizeof(Vec3) == 24 && sizeof(Quat) == 32);
+    const Hot* h = &hot_[k0];
+    const __m128i ii = _mm_set_epi32(h[3].i, h[2].i, h[1].i, h[0].i);
+    const __m128i jj = _mm_set_epi32(h[3].j, h[2].j, h[1].j, h[0].j);
+    const double* xb = s.x.data()->data();
+    const double* qb = s.q.data()->coeffs().data(); // x, y, z, w
+    const __m128i xi = _mm_add_epi32(_mm_add_epi32(ii, ii), ii);
+    const __m128i xj = _mm_add_epi32(_mm_add_epi32(jj, jj), jj);
+    const __m128i qi = _mm_slli_epi32(ii, 2), qj = _mm_slli_epi32(jj, 2);
+    const double* hb = reinterpret_cast<const double*>(h);
+    const __m128i hs = _mm_set_epi32(24, 16, 8, 0); // one Hot is eight doubles
+    const __m256d l0 = gather(hb + 1, hs), ea = gather(hb + 2, hs);
+    const __m256d two_ei = gather(hb + 3, hs), gj = gather(hb + 4, hs);
+    const V3 a{gather(hb + 5, hs), gather(hb + 6, hs), gather(hb + 7, hs)};
+
+    const V3 d{sub(gather(xb, xj), gather(xb, xi)), sub(gather(xb + 1, xj), gather(xb + 1, xi)),
+               sub(gather(xb + 2, xj), gather(xb + 2, xi))};
+    const __m256d len = _mm256_sqrt_pd(dot(d, d));
+    const V3 n{div(d.x, len), div(d.y, len), div(d.z, len)};
+    const __m256d axial = mul(ea, div(sub(len, l0), l0));
+
+    const V3 qiv{gather(qb, qi), gather(qb + 1, qi), gather(qb + 2, qi)};
+    const V3 qjv{gather(qb, qj), gather(qb + 1, qj), gather(qb + 2, qj)};
+    const __m256d qiw = gather(qb + 3, qi), qjw = gather(qb + 3, qj);
+    const V3 phi_i = cross(n, rotate(qiv, qiw, a)), phi_j = cross(n, rotate(qjv, qjw, a));
+    const __m256d nkb = neg(div(two_ei, len)), two = _mm256_set1_pd(2.0);
+    const V3 mi{mul(nkb, add(mul(two, phi_i.x), phi_j.x)),
+                mul(nkb, add(mul(two, phi_i.y), phi_j.y)),
+                mul(nkb, add(mul(two, phi_i.z), phi_j.z))};
+    const V3 mj{mul(nkb, add(phi_i.x, mul(two, phi_j.x))),
+                mul(nkb, add(phi_i.y, mul(two, phi_j.y))),
+                mul(nkb, add(phi_i.z, mul(two, phi_j.z)))};
+
+    // rel = q_j * conj(q_i), in the order of Eigen's SSE quaternion product.
+    const __m256d ax = qjv.x, ay = qjv.y, az = qjv.z, aw = qjw;
+    const __m256d bx = neg(qiv.x), by = neg(qiv.y), bz = neg(qiv.z), bw = qiw;
+    const V3 rel{sub(add(mul(aw, bx), mul(ay, bz)), sub(mul(az, by), mul(ax, bw))),
+                 add(add(mul(aw, by), mul(ay, bw)), sub(mul(az, bx), mul(ax, bz))),
+                 add(sub(mul(aw, bz), mul(ay, bx)), add(mul(az, bw), mul(ax, by)))};
+    const __m256d rel_w = sub(sub(mul(aw, bw), mul(ay, by)), add(mul(az, bz), mul(ax, bx)));
+    const __m256d sign = _mm256_blendv_pd(two, _mm256_set1_pd(-2.0),
+                                          _mm256_cmp_pd(rel_w, _mm256_setzero_pd(), _CMP_LT_OQ));
+    const V3 rv{mul(sign, rel.x), mul(sign, rel.y), mul(sign, rel.z)};
+    const __m256d torsion = mul(div(gj, len), dot(rv, n));
+
+    const V3 c = cross(d, V3{add(mi.x, mj.x), add(mi.y, mj.y), add(mi.z, mj.z)});
+    const __m256d ll = mul(len, len), na = neg(axial);
+    alignas(32) double out[9][4];
+    _mm256_store_pd(out[0], add(mul(na, n.x), div(c.x, ll)));
+    _mm256_store_pd(out[1], add(mul(na, n.y), div(c.y, ll)));
+    _mm256_store_pd(out[2], add(mul(na, n.z), div(c.z, ll)));
+    _mm256_store_pd(out[3], add(mi.x, mul(torsion, n.x)));
+    _mm256_store_pd(out[4], add(mi.y, mul(torsion, n.y)));
+    _mm256_store_pd(out[5], add(mi.z, mul(torsion, n.z)));
+    _mm256_store_pd(out[6], sub(mj.x, mul(torsion, n.x)));
+    _mm256_store_pd(out[7], sub(mj.y, mul(torsion, n.y)));
+    _mm256_store_pd(out[8], sub(mj.z, mul(torsion, n.z)));
+    for (int l = 0; l < 4; ++l) {
+        Load& load = load_[k0 + l];
+        load.fj = Vec3(out[0][l], out[1][l], out[2][l]);
+        load.mi = Vec3(out[3][l], out[4][l], out[5][l]);
+        load.mj = Vec3(out[6][l], out[7][l], out[8][l]);
+    }
+    if constexpr (kCheckStrength) {
+        const __m256d rb = _mm256_loadu_pd(&rb_[k0]);
+        const __m256d r2 = mul(rb, rb);
+        const __m256d inertia = mul(mul(_mm256_set1_pd(0.25 * kPi), r2), r2);
+        const __m256d area = mul(_mm256_set1_pd(kPi), r2), polar = mul(two, inertia);
+        const __m256d si = dot(mi, mi), sj = dot(mj, mj);
+        const __m256d bend =
+            _mm256_sqrt_pd(_mm256_blendv_pd(si, sj, _mm256_cmp_pd(si, sj, _CMP_LT_OQ)));
+        const __m256d sigma = add(div(axial, area), div(mul(bend, rb), inertia));
+        const __m256d abs_t = _mm256_andnot_pd(_mm256_set1_pd(-0.0), torsion);
+        const __m256d tau = div(mul(abs_t, rb), polar);
+        const __m256d vm =
+            _mm256_sqrt_pd(add(mul(sigma, sigma), mul(mul(_mm256_set1_pd(3.0), tau), tau)));
+        const int over_mask =
+            _mm256_movemask_pd(_mm256_cmp_pd(vm, _mm256_loadu_pd(&strength_[k0]), _CMP_GT_OQ));
+        for (int l = 0; l < 4; ++l)
+            if (over_mask & (1 << l)) over->push_back(k0 + l);
+    }
+#else
+    for (Index k = k0; k < k0 + 4; ++k)
+        loads_of_one<kCheckStrength>(s, k, over);
+#endif
+}
+
+// One parallel region: each thread computes its block of beams, four at a time,
+// waits for the others (the loop's barrier), then sums the beams of its block of
+// elements.
 template <bool kCheckStrength> void CohesiveBeams::forces(ElementState& s) {
-    const Index nb = size(), n = s.size();
+    const Index nb = size(), n = s.size(), groups = (nb + 3) / 4;
     if (kCheckStrength) {
         over_.resize(static_cast<size_t>(omp_get_max_threads()));
         for (auto& over : over_)
@@ -125,16 +236,17 @@ template <bool kCheckStrength> void CohesiveBeams::forces(ElementState& s) {
         std::vector<Index>* over =
             kCheckStrength ? &over_[static_cast<size_t>(omp_get_thread_num())] : nullptr;
 #pragma omp for schedule(static)
-        for (Index k = 0; k < nb; ++k) {
-            if (broken_[k]) continue;
-            const Hot& b = hot_[k];
-            const Kinematics m = kinematics(b, s);
-            Load& l = load_[k];
-            l.fj = -m.axial * m.n + m.d.cross(m.mi + m.mj) / (m.len * m.len);
-            l.mi = m.mi + m.torsion * m.n;
-            l.mj = m.mj - m.torsion * m.n;
-            if constexpr (kCheckStrength)
-                if (stress(m, rb_[k]).von_mises > strength_[k]) over->push_back(k);
+        for (Index g = 0; g < groups; ++g) {
+            const Index k0 = 4 * g;
+            std::uint32_t broken4 = 1;
+            if (k0 + 4 <= nb) std::memcpy(&broken4, &broken_[k0], 4);
+            if (broken4 == 0 && !one_at_a_time_) {
+                loads_of_four<kCheckStrength>(s, k0, over);
+                continue;
+            }
+            // A group with a broken beam, or the last, partial one.
+            for (Index k = k0; k < std::min(k0 + 4, nb); ++k)
+                if (!broken_[k]) loads_of_one<kCheckStrength>(s, k, over);
         }
 #pragma omp for schedule(static)
         for (Index e = 0; e < n; ++e) {

@@ -81,6 +81,14 @@ class CohesiveBeams {
     const core::Incidence& incidence() const { return inc_; }
     /// Bytes held by the arrays of this object (capacities), for the memory figures.
     std::size_t memory_bytes() const;
+    /// Computes the loads one beam at a time only (no four-at-a-time path), for the
+    /// test that both paths agree bit for bit.
+    void set_one_at_a_time(bool on) { one_at_a_time_ = on; }
+    /// Per-beam force on the second end and moments on both ends, of the last
+    /// add_forces (for that test).
+    Vec3 load_on_second(Index k) const { return load_[k].fj; }
+    Vec3 moment_on_first(Index k) const { return load_[k].mi; }
+    Vec3 moment_on_second(Index k) const { return load_[k].mj; }
 
   private:
     /// What the force kernel reads of a beam, in one 64-byte line: the ends, the
@@ -89,13 +97,19 @@ class CohesiveBeams {
     struct alignas(64) Hot {
         Index i, j;
         double l0, ea, two_ei, gj;
-        Vec3 a; ///< rest direction in both ends' frames (both start at identity)
+        double a[3]; ///< rest direction in both ends' frames (both start at identity)
     };
     /// What it writes: the force on j and the moments on i and j.
     struct Load {
         Vec3 fj, mi, mj;
     };
     template <bool kCheckStrength> void forces(ElementState& s);
+    /// The loads of beam k, and of beams k0 .. k0 + 3 at once (AVX2 where the
+    /// build has it); beams over their strength go to *over.
+    template <bool kCheckStrength>
+    void loads_of_one(const ElementState& s, Index k, std::vector<Index>* over);
+    template <bool kCheckStrength>
+    void loads_of_four(const ElementState& s, Index k0, std::vector<Index>* over);
     /// A broken beam carries nothing: its loads (kept at zero, so the gather needs no
     /// test) and stresses read zero.
     void clear(Index k);
@@ -106,7 +120,8 @@ class CohesiveBeams {
     std::vector<double> rb_, e_, nu_, strength_, break_time_; ///< section radius, E_mu, ...
     std::vector<double> sigma_vm_, sigma_, tau_;              ///< only after update_stress
     std::vector<unsigned char> broken_;
-    Index breakable_ = 0;                  ///< beams with a finite strength
+    Index breakable_ = 0; ///< beams with a finite strength
+    bool one_at_a_time_ = false;
     std::vector<std::vector<Index>> over_; ///< per thread: beams over strength
     /// Per element, in the order of inc_: 2 k + 1 if the element is beam k's second
     /// end, 2 k if its first.

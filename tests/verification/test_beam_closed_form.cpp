@@ -1,9 +1,12 @@
 // One cohesive beam against Euler-Bernoulli closed forms: tension, a cantilever
 // under a tip force and under a tip moment, torsion, and objectivity.
+#include "core/packing.hpp"
 #include "mechanics/cohesive_beams.hpp"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
+
+#include <random>
 
 using namespace abrade;
 using namespace abrade::mechanics;
@@ -192,4 +195,57 @@ TEST(BeamClosedForm, ObjectiveUnderLargeRigidRotation) {
     beams.add_forces(rigid);
     EXPECT_LT(rigid.f[1].norm(), 1e-9 * f0.norm());
     EXPECT_LT(rigid.torque[1].norm(), 1e-9 * m0.norm());
+}
+
+// The four-at-a-time kernel (AVX2 where built) computes what the one-at-a-time
+// kernel computes, bit for bit: on a packed body with every element moved and
+// turned at random, some beams broken (so groups take both paths) and strengths
+// spread around the stresses (so the failure check takes both branches).
+TEST(BeamClosedForm, FourAtATimeMatchesOneAtATimeBitForBit) {
+    core::PackingParams p;
+    p.shape.kind = core::ShapeKind::Sphere;
+    p.shape.radius = 30e-6;
+    p.target_count = 800;
+    const core::Body body = core::pack(p);
+    ElementState s = ElementState::at_rest(body.elements, 1e13);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (Index i = 0; i < s.size(); ++i) {
+        s.x[i] += 2e-8 * Vec3(u(rng), u(rng), u(rng));
+        s.q[i] = Quat(Eigen::AngleAxisd(0.01 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()));
+    }
+    CohesiveBeams four(body.beams, body.elements, {kRatio, kE, kNu});
+    CohesiveBeams one(body.beams, body.elements, {kRatio, kE, kNu});
+    one.set_one_at_a_time(true);
+    ASSERT_GT(four.size(), 1000);
+    // Strengths from the stresses of this state: about half the beams are over.
+    four.update_stress(s);
+    std::vector<double> vm = four.von_mises();
+    std::vector<double> sorted = vm;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    for (Index k = 0; k < four.size(); ++k) {
+        const double strength = k % 5 == 0 ? kInf : median * (1.0 + 0.5 * u(rng));
+        four.set_strength(k, strength);
+        one.set_strength(k, strength);
+    }
+    for (int round = 0; round < 2; ++round) {
+        ElementState s4 = s, s1 = s;
+        four.add_forces(s4);
+        one.add_forces(s1);
+        for (Index k = 0; k < four.size(); ++k) {
+            ASSERT_EQ(four.load_on_second(k), one.load_on_second(k)) << "beam " << k;
+            ASSERT_EQ(four.moment_on_first(k), one.moment_on_first(k)) << "beam " << k;
+            ASSERT_EQ(four.moment_on_second(k), one.moment_on_second(k)) << "beam " << k;
+        }
+        EXPECT_EQ(s4.f, s1.f);
+        EXPECT_EQ(s4.torque, s1.torque);
+        const std::vector<Index> broke4 = four.apply_failure(1e-6),
+                                 broke1 = one.apply_failure(1e-6);
+        EXPECT_EQ(broke4, broke1);
+        if (round == 0) {
+            EXPECT_GT(broke4.size(), 100u); // the second round has broken beams in many groups
+            EXPECT_LT(broke4.size(), static_cast<size_t>(four.size()) * 3 / 4);
+        }
+    }
 }

@@ -1,0 +1,56 @@
+#pragma once
+// The beam kernel four beams at a time with AVX2. Lane by lane it performs the
+// operations of kinematics() and stress() in cohesive_beams.cpp, in the same order
+// (Eigen's: x^2 + y^2 first in a norm, its quaternion product and q * v), so its
+// results are bit for bit those of the scalar path; test
+// BeamClosedForm.FourAtATimeMatchesOneAtATimeBitForBit checks it.
+#if defined(__AVX2__)
+#include <immintrin.h>
+
+namespace abrade::mechanics::avx2 {
+
+struct V3 {
+    __m256d x, y, z;
+};
+
+inline __m256d sub(__m256d a, __m256d b) {
+    return _mm256_sub_pd(a, b);
+}
+inline __m256d add(__m256d a, __m256d b) {
+    return _mm256_add_pd(a, b);
+}
+inline __m256d mul(__m256d a, __m256d b) {
+    return _mm256_mul_pd(a, b);
+}
+inline __m256d div(__m256d a, __m256d b) {
+    return _mm256_div_pd(a, b);
+}
+inline __m256d neg(__m256d a) {
+    return _mm256_xor_pd(a, _mm256_set1_pd(-0.0));
+}
+
+inline V3 cross(const V3& a, const V3& b) {
+    return {sub(mul(a.y, b.z), mul(a.z, b.y)), sub(mul(a.z, b.x), mul(a.x, b.z)),
+            sub(mul(a.x, b.y), mul(a.y, b.x))};
+}
+inline __m256d dot(const V3& a, const V3& b) {
+    return add(add(mul(a.x, b.x), mul(a.y, b.y)), mul(a.z, b.z));
+}
+/// Eigen's q * v: uv = 2 (q.vec x v); v + w uv + q.vec x uv.
+inline V3 rotate(const V3& qv, __m256d qw, const V3& v) {
+    V3 uv = cross(qv, v);
+    uv = {add(uv.x, uv.x), add(uv.y, uv.y), add(uv.z, uv.z)};
+    const V3 c = cross(qv, uv);
+    return {add(add(v.x, mul(qw, uv.x)), c.x), add(add(v.y, mul(qw, uv.y)), c.y),
+            add(add(v.z, mul(qw, uv.z)), c.z)};
+}
+
+/// The four doubles base[index[0..3]]. (The masked form with a zero source:
+/// GCC 12 warns on the plain one's undefined source.)
+inline __m256d gather(const double* base, __m128i index) {
+    const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+    return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, index, all, 8);
+}
+
+} // namespace abrade::mechanics::avx2
+#endif
