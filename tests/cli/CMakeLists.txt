@@ -16,13 +16,14 @@ abrade_test(cli_results_file unit SOURCES test_results_file.cpp
             LIBS abrade_viz nlohmann_json::nlohmann_json)
 add_dependencies(cli_results_file abrade)
 
-# The accuracy study (issue 8): a small version in the suite, the full one on the
-# paper's WFA bridge behind the label `study` (ctest --test-dir build -L study).
+# The accuracy study (issue 8): a small version in the suite (label bench: it
+# measures what accuracy costs in time), the full one on the paper's WFA bridge
+# behind the label `study` (ctest --test-dir build -L study).
 add_test(NAME study_small
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/study.py
                  ${PROJECT_SOURCE_DIR}/cases/study/small_coupled.toml --small
                  --out ${CMAKE_BINARY_DIR}/study_small --abrade $<TARGET_FILE:abrade>)
-set_tests_properties(study_small PROPERTIES LABELS unit TIMEOUT 600 ENVIRONMENT ${ABRADE_TEST_ENV})
+set_tests_properties(study_small PROPERTIES LABELS bench TIMEOUT 600 ENVIRONMENT ${ABRADE_TEST_ENV})
 add_test(NAME study_full
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/study.py
                  ${PROJECT_SOURCE_DIR}/cases/paper/wfa_bridge.toml
