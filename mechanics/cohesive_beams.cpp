@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 
@@ -340,19 +341,15 @@ void CohesiveBeams::restore_failure(std::vector<unsigned char> broken,
         if (broken_[k]) clear(k);
 }
 
-namespace {
-template <class T> std::size_t bytes(const std::vector<T>& v) {
-    return v.capacity() * sizeof(T);
-}
-} // namespace
-
 std::size_t CohesiveBeams::memory_bytes() const {
-    std::size_t n = bytes(hot_) + bytes(load_) + bytes(i_) + bytes(j_) + bytes(rb_) + bytes(e_) +
-                    bytes(nu_) + bytes(strength_) + bytes(break_time_) + bytes(sigma_vm_) +
-                    bytes(sigma_) + bytes(tau_) + bytes(broken_) + bytes(gather_) +
-                    bytes(inc_.offset) + bytes(inc_.beam);
+    std::size_t n = capacity_bytes(hot_) + capacity_bytes(load_) + capacity_bytes(i_) +
+                    capacity_bytes(j_) + capacity_bytes(rb_) + capacity_bytes(e_) +
+                    capacity_bytes(nu_) + capacity_bytes(strength_) + capacity_bytes(break_time_) +
+                    capacity_bytes(sigma_vm_) + capacity_bytes(sigma_) + capacity_bytes(tau_) +
+                    capacity_bytes(broken_) + capacity_bytes(gather_) +
+                    capacity_bytes(inc_.offset) + capacity_bytes(inc_.beam);
     for (const auto& over : over_)
-        n += bytes(over);
+        n += capacity_bytes(over);
     return n;
 }
 

@@ -43,9 +43,9 @@ Vec3 ElementState::angular_momentum() const {
 }
 
 std::size_t ElementState::memory_bytes() const {
-    const auto bytes = [](const auto& a) { return a.capacity() * sizeof(a[0]); };
-    return bytes(x) + bytes(v) + bytes(q) + bytes(w) + bytes(f) + bytes(torque) + bytes(mass) +
-           bytes(inertia) + bytes(fixed);
+    return capacity_bytes(x) + capacity_bytes(v) + capacity_bytes(q) + capacity_bytes(w) +
+           capacity_bytes(f) + capacity_bytes(torque) + capacity_bytes(mass) +
+           capacity_bytes(inertia) + capacity_bytes(fixed);
 }
 
 } // namespace abrade::mechanics
