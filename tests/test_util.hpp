@@ -1,13 +1,17 @@
 #pragma once
 // Helpers shared by the tests: run the abrade command, read files, make temp dirs.
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 namespace abrade::test {
 
@@ -44,6 +48,30 @@ inline void write_file(const std::filesystem::path& p, const std::string& text) 
     std::ofstream(p) << text;
 }
 
+/// The folders temp_dir made in this process: removed when the process ends, unless
+/// a test failed (its outputs are what one reads then) or ABRADE_KEEP_TEST_OUTPUT is
+/// set. A wear run writes some 200 MB, and the suite runs dozens.
+struct TempDirs {
+    std::vector<std::filesystem::path> dirs;
+    TempDirs() = default;
+    TempDirs(const TempDirs&) = delete;
+    TempDirs& operator=(const TempDirs&) = delete;
+    ~TempDirs() {
+        if (std::getenv("ABRADE_KEEP_TEST_OUTPUT") || testing::UnitTest::GetInstance()->Failed())
+            return;
+        std::error_code ignored;
+        for (const auto& d : dirs)
+            std::filesystem::remove_all(d, ignored);
+    }
+};
+
+inline TempDirs& temp_dirs() {
+    // GoogleTest's UnitTest exists before the first test asks for a folder, so it
+    // outlives this static and can still say whether a test failed.
+    static TempDirs t;
+    return t;
+}
+
 /// A fresh, empty folder under the temp area, named for the test and this process
 /// (ctest runs the tests of one binary in parallel processes).
 inline std::filesystem::path temp_dir(const std::string& name) {
@@ -51,6 +79,7 @@ inline std::filesystem::path temp_dir(const std::string& name) {
                      ("abrade_test_" + name + "_" + std::to_string(getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
+    temp_dirs().dirs.push_back(dir);
     return dir;
 }
 

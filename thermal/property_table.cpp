@@ -23,6 +23,9 @@ PropertyTable::PropertyTable(std::vector<double> temperatures, std::vector<doubl
         if (k > 0 && !(t_[k] > t_[k - 1]))
             throw std::invalid_argument("the temperatures of a property table must increase");
     }
+    cumulative_.assign(t_.size(), 0.0);
+    for (std::size_t k = 1; k < t_.size(); ++k)
+        cumulative_[k] = cumulative_[k - 1] + 0.5 * (v_[k - 1] + v_[k]) * (t_[k] - t_[k - 1]);
 }
 
 std::size_t PropertyTable::segment(double temperature) const {
@@ -54,6 +57,21 @@ double PropertyTable::integral(double a, double b) const {
     for (std::size_t k = 1; k < x.size(); ++k)
         sum += 0.5 * ((*this)(x[k - 1]) + (*this)(x[k])) * (x[k] - x[k - 1]);
     return sum;
+}
+
+double PropertyTable::antiderivative(double temperature) const {
+    if (temperature <= t_.front()) return v_.front() * (temperature - t_.front());
+    if (temperature >= t_.back()) return cumulative_.back() + v_.back() * (temperature - t_.back());
+    const std::size_t k = segment(temperature);
+    const double d = temperature - t_[k];
+    return cumulative_[k] + d * (v_[k] + 0.5 * d * (v_[k + 1] - v_[k]) / (t_[k + 1] - t_[k]));
+}
+
+double PropertyTable::mean(double a, double b) const {
+    // Below a relative span of 1e-9 the difference quotient loses its digits; the
+    // property is linear there to far better than that.
+    if (std::abs(b - a) <= 1e-9 * std::max(std::abs(a), std::abs(b))) return (*this)(0.5 * (a + b));
+    return (antiderivative(b) - antiderivative(a)) / (b - a);
 }
 
 double PropertyTable::slope(double temperature) const {

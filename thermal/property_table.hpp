@@ -19,6 +19,11 @@ class PropertyTable {
     /// Integral of the property from a to b (exact for the piecewise-linear table,
     /// held values outside).
     double integral(double a, double b) const;
+    /// Integral from the first table temperature to T, from cumulative sums at the
+    /// table's points (O(log n), no allocation; for the Kirchhoff transform).
+    double antiderivative(double temperature) const;
+    /// Mean of the property over [a, b] (its value at a when a == b).
+    double mean(double a, double b) const;
     bool covers(double temperature) const {
         return temperature >= t_.front() && temperature <= t_.back();
     }
@@ -28,6 +33,7 @@ class PropertyTable {
   private:
     std::size_t segment(double temperature) const;
     std::vector<double> t_, v_;
+    std::vector<double> cumulative_; ///< integral from t_.front() to each t_[k]
 };
 
 } // namespace abrade::thermal

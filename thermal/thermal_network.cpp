@@ -63,36 +63,42 @@ void ThermalNetwork::set_contacts(const std::vector<ContactPair>& pairs) {
 
 void ThermalNetwork::rhs(const double* t, double* rate) const {
     const Index n = size();
-#pragma omp parallel for schedule(static)
-    for (Index e = 0; e < n; ++e) {
-        if (fixed_[e]) {
-            rate[e] = 0.0;
-            continue;
-        }
-        double q = 0.0;
-        int conducting = 0;
-        for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
-            const Index k = inc_.beam[p];
-            if (!broken_.empty() && broken_[k]) continue;
-            const Index other = i_[k] == e ? j_[k] : i_[k];
-            q += conductance(k, t[e], t[other]) * (t[other] - t[e]);
-            ++conducting;
-        }
-        if (!c_offset_.empty())
-            for (Index p = c_offset_[e]; p < c_offset_[e + 1]; ++p) {
-                const Index other = c_other_[p];
-                q += material_.conductivity(0.5 * (t[e] + t[other])) * c_width_[p] *
-                     (t[other] - t[e]);
+    phi_.resize(static_cast<size_t>(n));
+    const PropertyTable& k_of_t = material_.conductivity;
+#pragma omp parallel
+    {
+#pragma omp for schedule(static)
+        for (Index e = 0; e < n; ++e)
+            phi_[e] = k_of_t.antiderivative(t[e]);
+#pragma omp for schedule(static)
+        for (Index e = 0; e < n; ++e) {
+            if (fixed_[e]) {
+                rate[e] = 0.0;
+                continue;
+            }
+            double q = 0.0;
+            int conducting = 0;
+            for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
+                const Index k = inc_.beam[p];
+                if (!broken_.empty() && broken_[k]) continue;
+                const Index other = i_[k] == e ? j_[k] : i_[k];
+                q += geometry_[k] * (phi_[other] - phi_[e]);
                 ++conducting;
             }
-        // Heat enters only elements that can pass it on: a torn-off element (or a
-        // rattler) takes no flux, else it would heat without bound.
-        if (conducting > 0) {
-            if (!flux_area_.empty()) q += q_ * flux_area_[e];
-            if (!power_.empty()) q += power_[e];
+            if (!c_offset_.empty())
+                for (Index p = c_offset_[e]; p < c_offset_[e + 1]; ++p) {
+                    q += c_width_[p] * (phi_[c_other_[p]] - phi_[e]);
+                    ++conducting;
+                }
+            // Heat enters only elements that can pass it on: a torn-off element (or a
+            // rattler) takes no flux, else it would heat without bound.
+            if (conducting > 0) {
+                if (!flux_area_.empty()) q += q_ * flux_area_[e];
+                if (!power_.empty()) q += power_[e];
+            }
+            if (!convection_area_.empty()) q -= h_ * convection_area_[e] * (t[e] - ambient_);
+            rate[e] = q / capacity(e, t[e]);
         }
-        if (!convection_area_.empty()) q -= h_ * convection_area_[e] * (t[e] - ambient_);
-        rate[e] = q / capacity(e, t[e]);
     }
 }
 
@@ -104,18 +110,19 @@ void ThermalNetwork::jacobian_diagonal(const double* t, double* diag) const {
             diag[e] = 0.0;
             continue;
         }
+        // d/dT_e of g (Phi(T_o) - Phi(T_e)) is -g K(T_e).
         double g = 0.0;
         for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
             const Index k = inc_.beam[p];
             if (!broken_.empty() && broken_[k]) continue;
-            const Index other = i_[k] == e ? j_[k] : i_[k];
-            g += conductance(k, t[e], t[other]);
+            g += geometry_[k];
         }
         if (!c_offset_.empty())
             for (Index p = c_offset_[e]; p < c_offset_[e + 1]; ++p)
-                g += material_.conductivity(0.5 * (t[e] + t[c_other_[p]])) * c_width_[p];
-        if (!convection_area_.empty()) g += h_ * convection_area_[e];
-        diag[e] = -g / capacity(e, t[e]);
+                g += c_width_[p];
+        double d = g * material_.conductivity(t[e]);
+        if (!convection_area_.empty()) d += h_ * convection_area_[e];
+        diag[e] = -d / capacity(e, t[e]);
     }
 }
 

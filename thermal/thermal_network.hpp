@@ -4,8 +4,12 @@
 //     C_i(T_i) dT_i/dt = sum_j G_ij (T_j - T_i) + Q_i - h a_i (T_i - T_amb)
 // with C_i = rho_M c_p(T_i) V_i from the REAL density and V_i each element's share
 // of the body volume (the body volume spread over the elements in proportion to
-// their own volumes), and G_ij = K(T_ij) A_th / L_ij through each intact beam,
-// A_th = pi (r_th (R_i + R_j) / 2)^2, T_ij the mean of its two ends.
+// their own volumes), and G_ij = Kbar_ij A_th / L_ij through each intact beam,
+// A_th = pi (r_th (R_i + R_j) / 2)^2, with Kbar_ij the mean of K over [T_i, T_j]:
+// the heat flow is (A_th / L) (Phi(T_j) - Phi(T_i)), Phi = int K dT (Kirchhoff's
+// transform), exact for a steady link whatever the drop across it. (K at the mean
+// temperature is below that mean for the convex K(T) of alumina: 6-8 % at the
+// 400 C drops across one beam at the heated contact.)
 // Elements of fixed temperature have dT/dt = 0.
 #include "core/body.hpp"
 #include "core/incidence.hpp"
@@ -38,7 +42,7 @@ class ThermalNetwork {
     /// Beams that no longer conduct (broken); empty: all conduct.
     void set_broken(std::span<const unsigned char> broken) { broken_ = broken; }
     /// Element pairs in contact that conduct (effect contact_conduction), each with
-    /// its contact radius a: G = 2 K(T_ij) a (Batchelor and O'Brien, a small dry
+    /// its contact radius a: G = 2 Kbar_ij a (Batchelor and O'Brien, a small dry
     /// contact between spheres of the same material). Replaces the previous set.
     struct ContactPair {
         Index i, j;
@@ -61,8 +65,10 @@ class ThermalNetwork {
         return material_.density * material_.heat_capacity(t) * volume_[i];
     }
     const std::vector<double>& volume() const { return volume_; }
+    /// Effective conductance of beam k between temperatures ti and tj: its heat flow
+    /// over (tj - ti).
     double conductance(Index k, double ti, double tj) const {
-        return material_.conductivity(0.5 * (ti + tj)) * geometry_[k];
+        return material_.conductivity.mean(ti, tj) * geometry_[k];
     }
     const Material& material() const { return material_; }
     /// True when the element has at least one conducting beam (an element without
@@ -87,6 +93,7 @@ class ThermalNetwork {
     /// order, so every element gathers in a fixed order): 2a of each.
     std::vector<Index> c_offset_, c_other_;
     std::vector<double> c_width_;
+    mutable std::vector<double> phi_; ///< Phi(T_e) of the last rhs, scratch
 };
 
 /// Elements on each part of the shape's boundary: those whose surface comes within

@@ -58,3 +58,27 @@ TEST(PropertyTable, InfiniteValuesStepAtAPoint) {
     EXPECT_DOUBLE_EQ(s(600.0), 1e9);
     EXPECT_THROW(PropertyTable({300.0}, {std::nan("")}), std::invalid_argument);
 }
+
+TEST(PropertyTable, AntiderivativeMatchesTheIntegral) {
+    // Phi(T) = int_{T_0}^{T} K: the Kirchhoff transform of the conduction network.
+    const PropertyTable k = conductivity();
+    for (const double a : {200.0, 293.15, 350.0, 473.15, 600.0, 923.15, 1500.0})
+        for (const double b : {250.0, 400.0, 700.0, 1200.0})
+            EXPECT_NEAR(k.antiderivative(b) - k.antiderivative(a), k.integral(a, b), 1e-9);
+    // By hand: 20 C to 200 C is the trapezoid (37 + 20) / 2 * 180 = 5130; held 9 above.
+    EXPECT_NEAR(k.antiderivative(473.15), 5130.0, 1e-9);
+    EXPECT_NEAR(k.antiderivative(1023.15) - k.antiderivative(923.15), 900.0, 1e-9);
+    EXPECT_NEAR(k.antiderivative(283.15), -370.0, 1e-9); // held 37 below
+}
+
+TEST(PropertyTable, MeanOverAnInterval) {
+    const PropertyTable k = conductivity();
+    // 550 C to 950 C: (11.44 + 9) / 2 over the 100 K up to 650 C, then 9 over 300 K.
+    const double k550 = 20.0 - 11.0 * 350.0 / 450.0;
+    const double want = (0.5 * (k550 + 9.0) * 100.0 + 9.0 * 300.0) / 400.0;
+    EXPECT_NEAR(k.mean(823.15, 1223.15), want, 1e-12);
+    EXPECT_NEAR(k.mean(1223.15, 823.15), want, 1e-12);               // either order
+    EXPECT_GT(k.mean(823.15, 1223.15), k(0.5 * (823.15 + 1223.15))); // K is convex
+    EXPECT_DOUBLE_EQ(k.mean(383.15, 383.15), 28.5);                  // a point: the value
+    EXPECT_NEAR(k.mean(383.15, 383.15 + 1e-7), 28.5, 1e-8);          // no lost digits
+}
