@@ -163,6 +163,10 @@ std::vector<KeySpec> make_keys() {
         "Time integrator of the temperatures: cvode (BDF, variable step, rtol/atol) or "
         "explicit (forward Euler at 0.9 of its stability limit, for comparison).")
         .choices = {"cvode", "explicit"};
+    add("thermal.linear_solver", T::String, "-", "\"spgmr\"",
+        "CVODE's linear solver: spgmr (Krylov, Jacobi preconditioner, matrix-free) or klu "
+        "(sparse direct on the assembled Jacobian). README, Heat: which is faster where.")
+        .choices = {"klu", "spgmr"};
     positive(add("thermal.rtol", T::Real, "-", "1e-5", "CVODE relative tolerance."));
     positive(add("thermal.atol", T::Real, "K", "1e-3", "CVODE absolute tolerance."));
     range(add("thermal.max_steps", T::Integer, "-", "500000",

@@ -114,6 +114,9 @@ ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body
     scene.cvode.max_steps = c.integer("thermal.max_steps");
     scene.cvode.atol = c.real("thermal.atol");
     scene.explicit_solver = c.string("thermal.solver") == "explicit";
+    scene.cvode.linear_solver = c.string("thermal.linear_solver") == "klu"
+                                    ? thermal::LinearSolver::Klu
+                                    : thermal::LinearSolver::Spgmr;
 
     if (has(effects, "flux")) {
         std::string part = c.string("thermal.flux_part");

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages abrade needs, if any is missing. Needs root (or sudo).
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libsundials-dev libhdf5-dev libvtk9-dev
-          libtoml11-dev libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+          libsuitesparse-dev libtoml11-dev libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
           python3-matplotlib python3-h5py python3-vtk9 python3-numpy clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do

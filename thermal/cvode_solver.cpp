@@ -5,7 +5,9 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_klu.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,20 +29,52 @@ struct MemoryDeleter {
 struct SolverDeleter {
     void operator()(SUNLinearSolver ls) const { SUNLinSolFree(ls); }
 };
+struct MatrixDeleter {
+    void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+};
 using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
 using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
 using MemoryPtr = std::unique_ptr<void, MemoryDeleter>;
 using SolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter>;
+using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
 } // namespace
 
 struct CvodeSolver::Impl {
+    explicit Impl(const ThermalNetwork& network) : net(network) {}
     const ThermalNetwork& net;
     ContextPtr ctx;
     VectorPtr y;
     MemoryPtr mem;
+    MatrixPtr jac; ///< KLU only; declared before ls, so the solver goes first
     SolverPtr ls;
     std::vector<double> pdiag; ///< 1 - gamma J_ii
     std::string last_error;
+    std::vector<Index> rows, cols; ///< KLU: the pattern the symbolic analysis is for
+    std::vector<Index> new_rows, new_cols;
+    std::vector<double> vals;
+
+    // KLU: assemble J at y into the sparse matrix; a changed pattern (contacts)
+    // reallocates it and asks KLU for a new symbolic analysis.
+    static int jacobian(sunrealtype, N_Vector y, N_Vector, SUNMatrix a, void* data, N_Vector,
+                        N_Vector, N_Vector) {
+        auto* self = static_cast<Impl*>(data);
+        self->net.jacobian(N_VGetArrayPointer(y), self->new_rows, self->new_cols, self->vals);
+        const auto nnz = static_cast<sunindextype>(self->vals.size());
+        if (self->new_rows != self->rows || self->new_cols != self->cols) {
+            if (SM_NNZ_S(a) < nnz && SUNSparseMatrix_Reallocate(a, nnz) != 0) return -1;
+            if (!self->rows.empty() &&
+                SUNLinSol_KLUReInit(self->ls.get(), a, SM_NNZ_S(a), SUNKLU_REINIT_PARTIAL) != 0)
+                return -1;
+            self->rows.swap(self->new_rows);
+            self->cols.swap(self->new_cols);
+        }
+        std::copy(self->rows.begin(), self->rows.end(), SM_INDEXPTRS_S(a));
+        std::copy(self->cols.begin(), self->cols.end(), SM_INDEXVALS_S(a));
+        std::copy(self->vals.begin(), self->vals.end(), SM_DATA_S(a));
+        std::fill(SM_DATA_S(a) + nnz, SM_DATA_S(a) + SM_NNZ_S(a), 0.0);
+        std::fill(SM_INDEXVALS_S(a) + nnz, SM_INDEXVALS_S(a) + SM_NNZ_S(a), 0);
+        return 0;
+    }
 
     static int rhs(sunrealtype, N_Vector y, N_Vector ydot, void* data) {
         auto* self = static_cast<Impl*>(data);
@@ -81,8 +115,7 @@ struct CvodeSolver::Impl {
 
 CvodeSolver::CvodeSolver(const ThermalNetwork& network, std::vector<double> initial, double t0,
                          const CvodeSettings& s)
-    : impl_(new Impl{network, nullptr, nullptr, nullptr, nullptr, {}, {}}), t_(std::move(initial)),
-      time_(t0) {
+    : impl_(std::make_unique<Impl>(network)), t_(std::move(initial)), time_(t0) {
     SUNContext ctx = nullptr;
     if (SUNContext_Create(nullptr, &ctx) != 0) throw NumericalError("SUNContext_Create failed");
     impl_->ctx.reset(ctx);
@@ -97,10 +130,24 @@ CvodeSolver::CvodeSolver(const ThermalNetwork& network, std::vector<double> init
     impl_->check(CVodeSStolerances(mem, s.rtol, s.atol), "tolerances");
     impl_->check(CVodeSetUserData(mem, impl_.get()), "user data");
     impl_->check(CVodeSetMaxNumSteps(mem, s.max_steps), "max steps");
-    impl_->ls.reset(SUNLinSol_SPGMR(impl_->y.get(), SUN_PREC_LEFT, 0, ctx));
-    impl_->check(CVodeSetLinearSolver(mem, impl_->ls.get(), nullptr), "linear solver");
-    impl_->check(CVodeSetPreconditioner(mem, Impl::psetup, Impl::psolve), "preconditioner");
-    impl_->pdiag.assign(t_.size(), 1.0);
+    if (s.linear_solver == LinearSolver::Klu) {
+        network.jacobian(t_.data(), impl_->rows, impl_->cols, impl_->vals);
+        impl_->jac.reset(
+            SUNSparseMatrix(n, n, static_cast<sunindextype>(impl_->vals.size()), CSR_MAT, ctx));
+        if (!impl_->jac) throw NumericalError("SUNSparseMatrix failed");
+        impl_->ls.reset(SUNLinSol_KLU(impl_->y.get(), impl_->jac.get(), ctx));
+        if (!impl_->ls) throw NumericalError("SUNLinSol_KLU failed");
+        // AMD: the conduction pattern is symmetric (measured on the 2D disk: AMD 1.1 s,
+        // COLAMD, KLU's default, 2.6 s, natural order 4.4 s).
+        impl_->check(SUNLinSol_KLUSetOrdering(impl_->ls.get(), 0), "KLU ordering");
+        impl_->check(CVodeSetLinearSolver(mem, impl_->ls.get(), impl_->jac.get()), "linear solver");
+        impl_->check(CVodeSetJacFn(mem, Impl::jacobian), "Jacobian");
+    } else {
+        impl_->ls.reset(SUNLinSol_SPGMR(impl_->y.get(), SUN_PREC_LEFT, 0, ctx));
+        impl_->check(CVodeSetLinearSolver(mem, impl_->ls.get(), nullptr), "linear solver");
+        impl_->check(CVodeSetPreconditioner(mem, Impl::psetup, Impl::psolve), "preconditioner");
+        impl_->pdiag.assign(t_.size(), 1.0);
+    }
 }
 
 CvodeSolver::~CvodeSolver() = default;

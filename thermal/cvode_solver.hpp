@@ -1,8 +1,10 @@
 #pragma once
-// SUNDIALS CVODE (BDF, variable order and step) for the conduction network, with
-// SPGMR and a Jacobi preconditioner (the diagonal of I - gamma J). Every SUNDIALS
-// object is owned by an RAII handle. A CVODE failure throws NumericalError saying
-// when and why.
+// SUNDIALS CVODE (BDF, variable order and step) for the conduction network. Two
+// linear solvers for the Newton systems (I - gamma J) x = b (thermal.linear_solver):
+// SPGMR with a Jacobi preconditioner (the diagonal of I - gamma J; matrix-free), or
+// KLU, a sparse direct solver on the assembled Jacobian (the network's pattern; a
+// new symbolic analysis when contacts change it). Every SUNDIALS object is owned by
+// an RAII handle. A CVODE failure throws NumericalError saying when and why.
 #include "thermal/temperature_solver.hpp"
 #include "thermal/thermal_network.hpp"
 
@@ -12,10 +14,13 @@
 
 namespace abrade::thermal {
 
+enum class LinearSolver { Spgmr, Klu };
+
 struct CvodeSettings {
     double rtol = 1e-5;
     double atol = 1e-3; ///< K
     long max_steps = 500000;
+    LinearSolver linear_solver = LinearSolver::Spgmr;
 };
 
 class CvodeSolver final : public TemperatureSolver {

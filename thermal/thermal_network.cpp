@@ -126,6 +126,51 @@ void ThermalNetwork::jacobian_diagonal(const double* t, double* diag) const {
     }
 }
 
+void ThermalNetwork::jacobian(const double* t, std::vector<Index>& row_start,
+                              std::vector<Index>& column, std::vector<double>& value) const {
+    const Index n = size();
+    row_start.assign(static_cast<size_t>(n) + 1, 0);
+    column.clear();
+    value.clear();
+    std::vector<std::pair<Index, double>> row; // (other end, conductance / K at the end)
+    for (Index e = 0; e < n; ++e) {
+        row.clear();
+        if (!fixed_[e]) {
+            for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
+                const Index k = inc_.beam[p];
+                const bool conducts = broken_.empty() || !broken_[k];
+                row.emplace_back(i_[k] == e ? j_[k] : i_[k], conducts ? geometry_[k] : 0.0);
+            }
+            if (!c_offset_.empty())
+                for (Index p = c_offset_[e]; p < c_offset_[e + 1]; ++p)
+                    row.emplace_back(c_other_[p], c_width_[p]);
+            std::sort(row.begin(), row.end());
+        }
+        // d/dT_o of g (Phi(T_o) - Phi(T_e)) is g K(T_o); d/dT_e is -g K(T_e).
+        const double c = capacity(e, t[e]);
+        double g_sum = 0.0;
+        column.push_back(e);
+        value.push_back(0.0);
+        const size_t diagonal = value.size() - 1;
+        for (size_t r = 0; r < row.size(); ++r) {
+            const auto [other, g] = row[r];
+            g_sum += g;
+            if (r > 0 && row[r - 1].first == other) { // a contact across a broken beam
+                value.back() += g * material_.conductivity(t[other]) / c;
+                continue;
+            }
+            column.push_back(other);
+            value.push_back(g * material_.conductivity(t[other]) / c);
+        }
+        if (!fixed_[e]) {
+            double d = g_sum * material_.conductivity(t[e]);
+            if (!convection_area_.empty()) d += h_ * convection_area_[e];
+            value[diagonal] = -d / c;
+        }
+        row_start[static_cast<size_t>(e) + 1] = static_cast<Index>(column.size());
+    }
+}
+
 double ThermalNetwork::explicit_limit(const double* t) const {
     std::vector<double> diag(static_cast<size_t>(size()));
     jacobian_diagonal(t, diag.data());

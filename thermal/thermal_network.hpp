@@ -54,6 +54,12 @@ class ThermalNetwork {
     void rhs(const double* temperature, double* rate) const;
     /// Diagonal of d(rate)/dT with the coefficients frozen at T (for the preconditioner).
     void jacobian_diagonal(const double* temperature, double* diag) const;
+    /// The Jacobian d(rate)/dT in compressed rows, coefficients (K, C) frozen at T:
+    /// row e holds e itself, then its other ends by increasing index (a pair joined by
+    /// a broken beam stays in the pattern with a zero, so breaking does not change
+    /// it; contacts can). Replaces the three vectors' contents.
+    void jacobian(const double* temperature, std::vector<Index>& row_start,
+                  std::vector<Index>& column, std::vector<double>& value) const;
     /// Explicit stability limit of forward Euler at these temperatures: min C_i / sum G.
     double explicit_limit(const double* temperature) const;
     /// Heat stored above the reference temperature: sum V_i rho int_ref^T c_p.

@@ -3,5 +3,6 @@ abrade_test(unit_core unit SOURCES test_case_file.cpp test_shape.cpp test_packin
 abrade_test(unit_viz unit SOURCES test_body_file.cpp test_vtk_series.cpp
             LIBS abrade_viz ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS unit_viz MODULES ${VTK_LIBRARIES})
-abrade_test(unit_thermal unit SOURCES test_property_table.cpp LIBS abrade_thermal)
+abrade_test(unit_thermal unit SOURCES test_property_table.cpp test_thermal_jacobian.cpp
+            LIBS abrade_thermal)
 abrade_test(unit_mechanics unit SOURCES test_adhesion.cpp LIBS abrade_mechanics)
