@@ -1,13 +1,23 @@
 #!/usr/bin/env bash
 # The benchmarks behind the README's speed figures (issue 8), on an idle machine:
-# every benchmark, three repetitions (medians printed), one and two threads where
-# a kernel is threaded, and the packing of the whole 41,671-element half sphere.
+# every benchmark, one and two threads where a kernel is threaded, and the packing
+# of the whole 41,671-element half sphere. The mechanical kernels run eight
+# repetitions in random order (one thread and two threads interleaved, so a drift
+# of the VM's speed hits both alike) and print medians and the two-thread speed-up;
+# the thermal ones three repetitions.
 # Usage: scripts/bench.sh [BUILD_DIR]   (default ./build; build it first)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build}"
-for b in bench_mechanics bench_thermal; do
-  "$build/tests/bench/$b" --benchmark_counters_tabular=true --benchmark_repetitions=3 \
-                          --benchmark_report_aggregates_only=true
-done
+out=$(mktemp)
+trap 'rm -f "$out"' EXIT
+"$build/tests/bench/bench_mechanics" --benchmark_counters_tabular=true --benchmark_repetitions=8 \
+  --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true | tee "$out"
+# Two threads against one, from the medians' real times.
+awk '/_median/ { split($1, p, "/"); t[p[1] "/" p[2]] = $2 }
+     END { for (k in t) { split(k, p, "/");
+             if (p[2] == 1 && (p[1] "/2") in t)
+               printf "%s: two threads %.2fx one\n", p[1], t[k] / t[p[1] "/2"] } }' "$out" | sort
+"$build/tests/bench/bench_thermal" --benchmark_counters_tabular=true --benchmark_repetitions=3 \
+  --benchmark_report_aggregates_only=true
 "$build/tests/bench/bench_packing" --benchmark_counters_tabular=true
