@@ -51,6 +51,8 @@ class ThermalNetwork {
     void set_contacts(const std::vector<ContactPair>& pairs);
     Index contacts() const { return static_cast<Index>(c_other_.size() / 2); }
 
+    /// dT/dt. Uses a scratch buffer of the network (Phi per element), so one network
+    /// is not to be evaluated from two threads at once (it parallelises inside).
     void rhs(const double* temperature, double* rate) const;
     /// Diagonal of d(rate)/dT with the coefficients frozen at T (for the preconditioner).
     void jacobian_diagonal(const double* temperature, double* diag) const;
