@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 
 namespace abrade::coupling {
 
@@ -117,6 +118,10 @@ ThermalScene build_thermal_scene(const core::CaseFile& c, const core::Body& body
     scene.cvode.linear_solver = c.string("thermal.linear_solver") == "klu"
                                     ? thermal::LinearSolver::Klu
                                     : thermal::LinearSolver::Spgmr;
+    if (scene.cvode.linear_solver == thermal::LinearSolver::Klu && body.elements.size() > 20000)
+        std::cerr << "abrade: warning: thermal.linear_solver = \"klu\" on " << body.elements.size()
+                  << " elements: the direct factors fill in (measured 300x slower than spgmr on "
+                     "the 41,671-element half sphere, README)\n";
 
     if (has(effects, "flux")) {
         std::string part = c.string("thermal.flux_part");
