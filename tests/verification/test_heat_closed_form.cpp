@@ -202,3 +202,27 @@ TEST(HeatClosedForm, ContactConductanceBetweenTwoElements) {
     EXPECT_EQ(net.contacts(), 0);
     EXPECT_FALSE(net.connected(1));
 }
+
+// Independent bars of four times the calibration bars' section (80 x 80 um, about
+// 5,100 elements), at the published ratio: their scatter is smaller, and their mean
+// tells whether the calibration on 42 um bars carries over to the material.
+TEST(HeatClosedForm, LargerIndependentBarsConductLikeTheMaterial) {
+    double mean = 0.0;
+    for (std::uint64_t seed = 11; seed <= 13; ++seed) {
+        core::PackingParams p;
+        p.shape.kind = core::ShapeKind::Box;
+        p.shape.size = Vec3(80e-6, 80e-6, 150e-6);
+        p.radius_mean = 3e-6;
+        p.seed = seed;
+        const core::Body b = core::pack(p);
+        const ConductionResult r = virtual_conduction_test(b, constant_alumina(), kPublishedRatio);
+        std::printf("80 x 80 x 150 um bar, seed %d (%d elements): K %.2f W/mK (%+.1f %%), profile "
+                    "deviation %.2f %%\n",
+                    static_cast<int>(seed), static_cast<int>(b.elements.size()), r.conductivity,
+                    100 * (r.conductivity - 37) / 37, 100 * r.profile_deviation);
+        EXPECT_LT(r.profile_deviation, 0.02);
+        mean += r.conductivity / 3.0;
+    }
+    std::printf("mean of the three: %.2f W/mK (%+.1f %%)\n", mean, 100 * (mean - 37) / 37);
+    EXPECT_NEAR(mean, 37.0, 0.02 * 37.0);
+}
