@@ -47,16 +47,7 @@ double PropertyTable::operator()(double temperature) const {
 }
 
 double PropertyTable::integral(double a, double b) const {
-    if (b < a) return -integral(b, a);
-    // Break points inside (a, b), then the trapezoid rule per piece is exact.
-    std::vector<double> x{a};
-    for (const double t : t_)
-        if (t > a && t < b) x.push_back(t);
-    x.push_back(b);
-    double sum = 0.0;
-    for (std::size_t k = 1; k < x.size(); ++k)
-        sum += 0.5 * ((*this)(x[k - 1]) + (*this)(x[k])) * (x[k] - x[k - 1]);
-    return sum;
+    return antiderivative(b) - antiderivative(a);
 }
 
 double PropertyTable::antiderivative(double temperature) const {

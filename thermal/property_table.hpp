@@ -16,12 +16,12 @@ class PropertyTable {
     double operator()(double temperature) const;
     /// d(value)/dT at the temperature (0 outside the table).
     double slope(double temperature) const;
-    /// Integral of the property from a to b (exact for the piecewise-linear table,
-    /// held values outside).
-    double integral(double a, double b) const;
     /// Integral from the first table temperature to T, from cumulative sums at the
-    /// table's points (O(log n), no allocation; for the Kirchhoff transform).
+    /// table's points (exact for the piecewise-linear table, held values outside;
+    /// O(log n), no allocation; the Kirchhoff transform of the conduction network).
     double antiderivative(double temperature) const;
+    /// Integral of the property from a to b: antiderivative(b) - antiderivative(a).
+    double integral(double a, double b) const;
     /// Mean of the property over [a, b] (its value at a when a == b).
     double mean(double a, double b) const;
     bool covers(double temperature) const {

@@ -8,8 +8,8 @@
 // A_th = pi (r_th (R_i + R_j) / 2)^2, with Kbar_ij the mean of K over [T_i, T_j]:
 // the heat flow is (A_th / L) (Phi(T_j) - Phi(T_i)), Phi = int K dT (Kirchhoff's
 // transform), exact for a steady link whatever the drop across it. (K at the mean
-// temperature is below that mean for the convex K(T) of alumina: 6-8 % at the
-// 400 C drops across one beam at the heated contact.)
+// temperature is below that mean for the convex K(T) of alumina: 3 % for a beam
+// spanning 550-950 C, as at the heated contact.)
 // Elements of fixed temperature have dT/dt = 0.
 #include "core/body.hpp"
 #include "core/incidence.hpp"

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 using abrade::thermal::PropertyTable;
 
@@ -62,9 +64,25 @@ TEST(PropertyTable, InfiniteValuesStepAtAPoint) {
 TEST(PropertyTable, AntiderivativeMatchesTheIntegral) {
     // Phi(T) = int_{T_0}^{T} K: the Kirchhoff transform of the conduction network.
     const PropertyTable k = conductivity();
+    // An independent exact integral: the trapezoid rule on the pieces between the
+    // table points inside (a, b), where the property is linear.
+    const auto pieces = [&k](double a, double b) {
+        const double sign = b < a ? -1.0 : 1.0;
+        if (b < a) std::swap(a, b);
+        std::vector<double> x{a};
+        for (const double t : k.temperatures())
+            if (t > a && t < b) x.push_back(t);
+        x.push_back(b);
+        double sum = 0.0;
+        for (std::size_t i = 1; i < x.size(); ++i)
+            sum += 0.5 * (k(x[i - 1]) + k(x[i])) * (x[i] - x[i - 1]);
+        return sign * sum;
+    };
     for (const double a : {200.0, 293.15, 350.0, 473.15, 600.0, 923.15, 1500.0})
-        for (const double b : {250.0, 400.0, 700.0, 1200.0})
-            EXPECT_NEAR(k.antiderivative(b) - k.antiderivative(a), k.integral(a, b), 1e-9);
+        for (const double b : {250.0, 400.0, 700.0, 1200.0}) {
+            EXPECT_NEAR(k.antiderivative(b) - k.antiderivative(a), pieces(a, b), 1e-9);
+            EXPECT_DOUBLE_EQ(k.integral(a, b), k.antiderivative(b) - k.antiderivative(a));
+        }
     // By hand: 20 C to 200 C is the trapezoid (37 + 20) / 2 * 180 = 5130; held 9 above.
     EXPECT_NEAR(k.antiderivative(473.15), 5130.0, 1e-9);
     EXPECT_NEAR(k.antiderivative(1023.15) - k.antiderivative(923.15), 900.0, 1e-9);

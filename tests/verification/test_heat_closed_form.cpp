@@ -31,10 +31,10 @@ Material constant_alumina() {
     return m;
 }
 
-core::Body bar(std::uint64_t seed, double length = 120e-6) {
+core::Body bar(std::uint64_t seed, double length = 120e-6, double width = 42e-6) {
     core::PackingParams p;
     p.shape.kind = core::ShapeKind::Box;
-    p.shape.size = Vec3(42e-6, 42e-6, length);
+    p.shape.size = Vec3(width, width, length);
     p.radius_mean = 3e-6;
     p.seed = seed;
     return core::pack(p);
@@ -209,12 +209,7 @@ TEST(HeatClosedForm, ContactConductanceBetweenTwoElements) {
 TEST(HeatClosedForm, LargerIndependentBarsConductLikeTheMaterial) {
     double mean = 0.0;
     for (std::uint64_t seed = 11; seed <= 13; ++seed) {
-        core::PackingParams p;
-        p.shape.kind = core::ShapeKind::Box;
-        p.shape.size = Vec3(80e-6, 80e-6, 150e-6);
-        p.radius_mean = 3e-6;
-        p.seed = seed;
-        const core::Body b = core::pack(p);
+        const core::Body b = bar(seed, 150e-6, 80e-6);
         const ConductionResult r = virtual_conduction_test(b, constant_alumina(), kPublishedRatio);
         std::printf("80 x 80 x 150 um bar, seed %d (%d elements): K %.2f W/mK (%+.1f %%), profile "
                     "deviation %.2f %%\n",
