@@ -127,7 +127,7 @@ std::vector<KeySpec> make_keys() {
 
     // [thermal]
     add("thermal.initial_temperature", T::Real, "degC", "20.0", "Initial temperature.");
-    positive(add("thermal.radius_ratio", T::Real, "-", "0.9217",
+    positive(add("thermal.radius_ratio", T::Real, "-", "0.9430",
                  "Thermal radius ratio r_th: A_th = pi (r_th (R_i + R_j)/2)^2. Default: "
                  "calibrated by the virtual conduction test (README)."));
     range(add("thermal.flux", T::Real, "W/m2", "0.0", "Imposed flux density q_g."), 0, kBig);

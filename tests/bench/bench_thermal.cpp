@@ -30,7 +30,7 @@ const Scene& scene() {
         p.shape.height = 18e-6;
         p.radius_mean = 3e-6;
         out.body = core::pack(p);
-        out.net = std::make_unique<ThermalNetwork>(out.body, Material{}, 0.9217);
+        out.net = std::make_unique<ThermalNetwork>(out.body, Material{}, 0.9430);
         const auto rim = exposed_area(out.body, {"rim"});
         std::vector<double> area(rim.size(), 0.0);
         std::vector<Index> heated;

@@ -44,7 +44,7 @@ std::vector<double> warm_field(const core::Body& b) {
 
 TEST(ThermalJacobian, MatchesFiniteDifferencesOfTheRhs) {
     const core::Body b = cube();
-    ThermalNetwork net(b, alumina_constant_cp(), 0.9217);
+    ThermalNetwork net(b, alumina_constant_cp(), 0.9430);
     net.set_convection(1e4, kT0, exposed_area(b, {"top", "bottom"}));
     net.set_fixed({0});
     std::vector<unsigned char> broken(b.beams.i.size(), 0);
@@ -90,7 +90,7 @@ TEST(ThermalJacobian, KluAndSpgmrAgreeAsBeamsBreakAndContactsChange) {
     const core::Body b = cube();
     std::vector<double> result[2];
     for (int solver = 0; solver < 2; ++solver) {
-        ThermalNetwork net(b, Material{}, 0.9217); // Table 2, K and c_p follow T
+        ThermalNetwork net(b, Material{}, 0.9430); // Table 2, K and c_p follow T
         net.set_flux(2e8, exposed_area(b, {"top"}));
         net.set_convection(1e4, kT0, exposed_area(b, {"bottom"}));
         std::vector<unsigned char> broken(b.beams.i.size(), 0);

@@ -1,6 +1,7 @@
 // Heat conduction in the DEM against closed forms (MODEL.md section 5): a steady
 // bar, a semi-infinite body under constant flux, energy of an insulated body, and
 // lumped cooling by convection.
+#include "conduction_bars.hpp"
 #include "core/packing.hpp"
 #include "thermal/conduction_test.hpp"
 #include "thermal/cvode_solver.hpp"
@@ -24,57 +25,34 @@ core::Body box(double x, double y, double z, double r = 3e-6) {
     return core::pack(p);
 }
 
-Material constant_alumina() {
-    Material m;
-    m.conductivity = PropertyTable({kT0}, {37.0});
-    m.heat_capacity = PropertyTable({kT0}, {780.0});
-    return m;
+using test::constant_alumina;
+
+// A small bar (42 x 42 x 120 um, ~1,100 elements): the calibration itself runs on
+// bulk bars (test_thermal_calibration.cpp).
+core::Body small_bar(std::uint64_t seed) {
+    return test::conduction_bar(Vec3(42e-6, 42e-6, 120e-6), seed);
 }
 
-core::Body bar(std::uint64_t seed, double length = 120e-6, double width = 42e-6) {
-    core::PackingParams p;
-    p.shape.kind = core::ShapeKind::Box;
-    p.shape.size = Vec3(width, width, length);
-    p.radius_mean = 3e-6;
-    p.seed = seed;
-    return core::pack(p);
-}
-
-// Calibrated once per test binary on three bars; the bar test below reports it.
-const ThermalCalibration& calibration() {
-    static const ThermalCalibration c =
-        calibrate_thermal_radius({bar(1), bar(2), bar(3)}, constant_alumina(), 37.0);
-    return c;
-}
-// The published value (default of thermal.radius_ratio); the bar test checks that the
-// calibration still gives it, so the other tests need not calibrate again.
-constexpr double kPublishedRatio = 0.9217;
+const double kPublishedRatio = test::published_thermal_radius();
 double calibrated_ratio() {
     return kPublishedRatio;
 }
 } // namespace
 
-TEST(HeatClosedForm, SteadyBarLinearProfileAndFlux) {
-    const ThermalCalibration& c = calibration();
-    std::printf("thermal radius ratio %.4f from three 42x42x120 um bars: mean K %.2f W/mK\n",
-                c.ratio, c.mean_conductivity);
-    for (const ConductionResult& r : c.checks) {
-        std::printf("  bar: K %.2f W/mK, profile deviation %.2f %% of the span\n", r.conductivity,
+// The sanitizer build runs this one; the 2 % flux check runs on bulk bars in
+// verification_heat_bars (too slow under ASan). Bars this small read a few per cent
+// high (README), so the flux is checked here against gross errors only.
+TEST(HeatClosedForm, SteadyBarLinearProfile) {
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+        const ConductionResult r =
+            virtual_conduction_test(small_bar(seed), constant_alumina(), kPublishedRatio);
+        std::printf("42 x 42 x 120 um bar, seed %d: K %.2f W/mK (%+.1f %%), profile deviation "
+                    "%.2f %% of the span\n",
+                    static_cast<int>(seed), r.conductivity, 100 * (r.conductivity - 37) / 37,
                     100 * r.profile_deviation);
         EXPECT_LT(r.profile_deviation, 0.02);
+        EXPECT_NEAR(r.conductivity, 37.0, 0.1 * 37.0);
     }
-    EXPECT_NEAR(c.mean_conductivity, 37.0, 0.02 * 37.0);
-    EXPECT_NEAR(c.ratio, kPublishedRatio, 0.002) << "update thermal.radius_ratio and the README";
-    // An independent, longer packing: the scatter between packings of this size is a
-    // few per cent (README); this guards against gross errors only.
-    const ConductionResult other =
-        virtual_conduction_test(bar(7, 150e-6), constant_alumina(), c.ratio);
-    std::printf("  independent 42x42x150 um bar: K %.2f W/mK (%+.1f %%), profile deviation "
-                "%.2f %%\n",
-                other.conductivity, 100 * (other.conductivity - 37) / 37,
-                100 * other.profile_deviation);
-    EXPECT_LT(other.profile_deviation, 0.02);
-    EXPECT_NEAR(other.conductivity, 37.0, 0.1 * 37.0);
 }
 
 TEST(HeatClosedForm, SemiInfiniteBodyUnderConstantFlux) {
@@ -201,23 +179,4 @@ TEST(HeatClosedForm, ContactConductanceBetweenTwoElements) {
     net.set_contacts({});
     EXPECT_EQ(net.contacts(), 0);
     EXPECT_FALSE(net.connected(1));
-}
-
-// Independent bars of four times the calibration bars' section (80 x 80 um, about
-// 5,100 elements), at the published ratio: their scatter is smaller, and their mean
-// tells whether the calibration on 42 um bars carries over to the material.
-TEST(HeatClosedForm, LargerIndependentBarsConductLikeTheMaterial) {
-    double mean = 0.0;
-    for (std::uint64_t seed = 11; seed <= 13; ++seed) {
-        const core::Body b = bar(seed, 150e-6, 80e-6);
-        const ConductionResult r = virtual_conduction_test(b, constant_alumina(), kPublishedRatio);
-        std::printf("80 x 80 x 150 um bar, seed %d (%d elements): K %.2f W/mK (%+.1f %%), profile "
-                    "deviation %.2f %%\n",
-                    static_cast<int>(seed), static_cast<int>(b.elements.size()), r.conductivity,
-                    100 * (r.conductivity - 37) / 37, 100 * r.profile_deviation);
-        EXPECT_LT(r.profile_deviation, 0.02);
-        mean += r.conductivity / 3.0;
-    }
-    std::printf("mean of the three: %.2f W/mK (%+.1f %%)\n", mean, 100 * (mean - 37) / 37);
-    EXPECT_NEAR(mean, 37.0, 0.02 * 37.0);
 }
