@@ -65,16 +65,26 @@ TensileResult virtual_tensile_test(const core::Body& sample, const BeamSection& 
     for (const Index i : top)
         platen_force += s.f[i].z(); // beams pull the top layer down
     out.stress = -platen_force / area;
-    out.youngs_modulus = out.stress / strain;
-    // Lateral strain of the middle half, by least squares through the axis.
-    double num = 0.0, den = 0.0;
+    out.platen_youngs_modulus = out.stress / strain;
+    // Strains of the middle half, by least squares: axial from u_z against z (like an
+    // extensometer on the gauge length, so the stiffer layers at the platens do not
+    // count), lateral through the axis. In equilibrium every section carries the
+    // platen force, so stress over the middle's strain is the material's modulus.
+    double num = 0.0, den = 0.0, n = 0.0, sz = 0.0, su = 0.0, szz = 0.0, szu = 0.0;
     for (const Index i : middle) {
         const Vec3 p0 = sample.elements.position[i];
         const Vec3 u = s.x[i] - p0;
         num += u.x() * p0.x() + u.y() * p0.y();
         den += p0.x() * p0.x() + p0.y() * p0.y();
+        n += 1.0;
+        sz += p0.z();
+        su += u.z();
+        szz += p0.z() * p0.z();
+        szu += p0.z() * u.z();
     }
-    out.poisson = -(num / den) / strain;
+    out.axial_strain = (n * szu - sz * su) / (n * szz - sz * sz);
+    out.youngs_modulus = out.stress / out.axial_strain;
+    out.poisson = -(num / den) / out.axial_strain;
     return out;
 }
 

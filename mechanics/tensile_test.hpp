@@ -3,8 +3,8 @@
 // resting on z = 0 is stretched along z by frictionless platens (the bottom layer
 // held in z, the top layer moved by strain * height and held), starting from the
 // affine field, and relaxed with local damping to static equilibrium. Macro E is
-// the platen stress over the strain; macro nu the lateral contraction of the
-// middle half of the sample over the strain.
+// the platen stress over the axial strain of the middle half of the sample; macro nu
+// the lateral contraction of the middle half over that strain.
 #include "core/body.hpp"
 #include "mechanics/cohesive_beams.hpp"
 
@@ -13,9 +13,11 @@
 namespace abrade::mechanics {
 
 struct TensileResult {
-    double youngs_modulus = 0.0; ///< Pa
-    double poisson = 0.0;
-    double stress = 0.0; ///< Pa
+    double youngs_modulus = 0.0;        ///< Pa: platen stress over the middle half's axial strain
+    double poisson = 0.0;               ///< lateral over axial strain, both of the middle half
+    double stress = 0.0;                ///< Pa
+    double axial_strain = 0.0;          ///< of the middle half
+    double platen_youngs_modulus = 0.0; ///< Pa: stress over the platens' strain (ends count)
     int steps = 0;
     double residual = 0.0; ///< largest out-of-balance force / mean beam force at the end
 };

@@ -77,9 +77,9 @@ TEST(Commands, BodyFileIsReused) {
 
 TEST(Commands, CalibrateReachesTheTargets) {
     const fs::path out = temp_dir("calibrate");
-    const auto r =
-        run_abrade("calibrate " + (source_dir() / "cases/calibration/alumina_20C.toml").string() +
-                   " -q --set body.size=[45e-6,45e-6,45e-6] -o " + out.string());
+    const auto r = run_abrade(
+        "calibrate " + (source_dir() / "cases/calibration/alumina_20C.toml").string() +
+        " -q --set body.size=[45e-6,45e-6,45e-6] --set body.element_count=485 -o " + out.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto j = nlohmann::json::parse(read_file(out / "calibration.json"));
     EXPECT_NEAR(j["reached_youngs_modulus_Pa"].get<double>(), 385e9, 0.02 * 385e9);

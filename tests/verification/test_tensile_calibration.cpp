@@ -10,24 +10,27 @@ using namespace abrade;
 using namespace abrade::mechanics;
 
 namespace {
+// At exactly the nominal solid fraction (a target count scales the drawn radii), so
+// that samples of different sizes differ in size only.
 core::Body cube(double edge) {
     core::PackingParams p;
     p.shape.kind = core::ShapeKind::Box;
     p.shape.size = Vec3(edge, edge, edge);
-    p.radius_mean = 3e-6;
+    p.target_count = core::count_for_mean_radius(p.shape, 3e-6, p.dispersion, p.packing_fraction);
     return core::pack(p);
 }
 const BeamSection kPaper{0.445, 4015e9, 0.3}; // Table 4, room temperature
 } // namespace
 
 TEST(TensileTest, ConvergesWithSampleSize) {
-    std::printf("| cube edge | elements | macro E [GPa] | macro nu |\n|---|---|---|---|\n");
+    std::printf("| cube edge | elements | macro E [GPa] | E from the platens' strain [GPa] | "
+                "macro nu |\n|---|---|---|---|---|\n");
     double last_e = 0, last_nu = 0;
-    for (const double edge : {30e-6, 45e-6, 60e-6, 80e-6}) {
+    for (const double edge : {30e-6, 45e-6, 60e-6, 80e-6, 120e-6}) {
         const core::Body b = cube(edge);
         const TensileResult r = virtual_tensile_test(b, kPaper);
-        std::printf("| %.0f um | %d | %.1f | %.4f |\n", edge * 1e6, b.elements.size(),
-                    r.youngs_modulus / 1e9, r.poisson);
+        std::printf("| %.0f um | %d | %.1f | %.1f | %.4f |\n", edge * 1e6, b.elements.size(),
+                    r.youngs_modulus / 1e9, r.platen_youngs_modulus / 1e9, r.poisson);
         EXPECT_LT(r.residual, 1e-4);
         EXPECT_GT(r.youngs_modulus, 0);
         last_e = r.youngs_modulus;
