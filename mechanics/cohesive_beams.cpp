@@ -93,12 +93,75 @@ CohesiveBeams::CohesiveBeams(const core::BeamStore& beams, const core::ElementSt
     for (Index k = 0; k < size(); ++k)
         set_youngs_modulus(k, section.youngs_modulus);
     inc_ = core::build_incidence(i_, j_, elements.size());
-    gather_.resize(inc_.beam.size());
-    for (Index e = 0; e < elements.size(); ++e)
-        for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
-            const Index k = inc_.beam[p];
-            gather_[p] = 2 * k + (j_[k] == e ? 1 : 0);
+}
+
+void CohesiveBeams::build_schedule(int threads) {
+    Schedule& sc = schedule_;
+    sc = Schedule{};
+    sc.threads = threads;
+    const Index n = static_cast<Index>(inc_.offset.size()) - 1;
+    const auto total = static_cast<double>(inc_.offset[n]);
+    // Slots: contiguous element ranges of about equal numbers of beam ends; chunks
+    // inside them of about kChunkIncidences.
+    std::vector<Index> slot_of(static_cast<size_t>(n)), chunk_of(static_cast<size_t>(n));
+    sc.slot_chunk.push_back(0);
+    Index e = 0;
+    for (int slot = 0; slot < threads; ++slot) {
+        const auto end_ends = static_cast<Index>(total * (slot + 1) / threads);
+        Index stop = slot + 1 == threads ? n : e;
+        while (stop < n && inc_.offset[stop] < end_ends)
+            ++stop;
+        while (e < stop) {
+            const Index c = static_cast<Index>(sc.chunk_element.size());
+            sc.chunk_element.push_back(e);
+            const Index begin = inc_.offset[e];
+            do {
+                slot_of[e] = slot;
+                chunk_of[e] = c;
+                ++e;
+            } while (e < stop && inc_.offset[e] - begin < kChunkIncidences);
         }
+        sc.slot_chunk.push_back(static_cast<Index>(sc.chunk_element.size()));
+    }
+    sc.chunk_element.push_back(n);
+    const size_t chunks = sc.chunk_element.size() - 1;
+    // Each beam is computed in the chunk of its lower element, and again by the slot
+    // of its higher element when that is a later slot.
+    std::vector<std::vector<Index>> per_chunk(chunks), per_slot(static_cast<size_t>(threads));
+    for (Index k = 0; k < size(); ++k) {
+        const Index lo = std::min(i_[k], j_[k]), hi = std::max(i_[k], j_[k]);
+        per_chunk[static_cast<size_t>(chunk_of[lo])].push_back(k);
+        if (slot_of[hi] != slot_of[lo]) per_slot[static_cast<size_t>(slot_of[hi])].push_back(k);
+    }
+    sc.chunk_beam.push_back(0);
+    for (const auto& list : per_chunk) {
+        sc.compute.insert(sc.compute.end(), list.begin(), list.end());
+        sc.chunk_beam.push_back(static_cast<Index>(sc.compute.size()));
+    }
+    sc.slot_halo.push_back(0);
+    for (const auto& list : per_slot) {
+        sc.halo.insert(sc.halo.end(), list.begin(), list.end());
+        sc.slot_halo.push_back(static_cast<Index>(sc.halo.size()));
+    }
+    sc.gather.resize(inc_.beam.size());
+    for (Index el = 0; el < n; ++el) {
+        const Index slot = slot_of[el];
+        for (Index p = inc_.offset[el]; p < inc_.offset[el + 1]; ++p) {
+            const Index k = inc_.beam[p];
+            const Index second = j_[k] == el ? 1 : 0;
+            if (slot_of[std::min(i_[k], j_[k])] == slot) {
+                sc.gather[p] = 4 * k + second;
+                continue;
+            }
+            const auto first = sc.halo.begin() + sc.slot_halo[slot];
+            const auto last = sc.halo.begin() + sc.slot_halo[slot + 1];
+            const auto h = static_cast<Index>(std::lower_bound(first, last, k) - sc.halo.begin());
+            sc.gather[p] = 4 * h + 2 + second;
+        }
+    }
+    halo_load_.assign(sc.halo.size(), Load{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()});
+    // Never fewer lists than before: one may still hold beams for apply_failure.
+    over_.resize(std::max(over_.size(), static_cast<size_t>(threads)));
 }
 
 void CohesiveBeams::set_youngs_modulus(Index k, double e) {
@@ -117,10 +180,11 @@ void CohesiveBeams::set_strength(Index k, double s) {
 }
 
 template <bool kCheckStrength>
-void CohesiveBeams::loads_of_one(const ElementState& s, Index k, std::vector<Index>* over) {
+void CohesiveBeams::loads_of_one(const ElementState& s, Index k, Load* out,
+                                 std::vector<Index>* over) {
     const Hot& b = hot_[k];
     const Kinematics m = kinematics(b, s);
-    Load& l = load_[k];
+    Load& l = *out;
     l.fj = -m.axial * m.n + m.d.cross(m.mi + m.mj) / (m.len * m.len);
     l.mi = m.mi + m.torsion * m.n;
     l.mj = m.mj - m.torsion * m.n;
@@ -129,7 +193,8 @@ void CohesiveBeams::loads_of_one(const ElementState& s, Index k, std::vector<Ind
 }
 
 template <bool kCheckStrength>
-void CohesiveBeams::loads_of_four(const ElementState& s, Index k0, std::vector<Index>* over) {
+void CohesiveBeams::loads_of_four(const ElementState& s, Index k0, Load* out,
+                                  std::vector<Index>* over) {
 #if defined(__AVX2__)
     using namespace avx2;
     static_assert(sizeof(Hot) == 64 && offsetof(Hot, l0) == 8 && offsetof(Hot, a) == 40);
@@ -180,21 +245,21 @@ void CohesiveBeams::loads_of_four(const ElementState& s, Index k0, std::vector<I
 
     const V3 c = cross(d, V3{add(mi.x, mj.x), add(mi.y, mj.y), add(mi.z, mj.z)});
     const __m256d ll = mul(len, len), na = neg(axial);
-    alignas(32) double out[9][4];
-    _mm256_store_pd(out[0], add(mul(na, n.x), div(c.x, ll)));
-    _mm256_store_pd(out[1], add(mul(na, n.y), div(c.y, ll)));
-    _mm256_store_pd(out[2], add(mul(na, n.z), div(c.z, ll)));
-    _mm256_store_pd(out[3], add(mi.x, mul(torsion, n.x)));
-    _mm256_store_pd(out[4], add(mi.y, mul(torsion, n.y)));
-    _mm256_store_pd(out[5], add(mi.z, mul(torsion, n.z)));
-    _mm256_store_pd(out[6], sub(mj.x, mul(torsion, n.x)));
-    _mm256_store_pd(out[7], sub(mj.y, mul(torsion, n.y)));
-    _mm256_store_pd(out[8], sub(mj.z, mul(torsion, n.z)));
+    alignas(32) double lanes[9][4];
+    _mm256_store_pd(lanes[0], add(mul(na, n.x), div(c.x, ll)));
+    _mm256_store_pd(lanes[1], add(mul(na, n.y), div(c.y, ll)));
+    _mm256_store_pd(lanes[2], add(mul(na, n.z), div(c.z, ll)));
+    _mm256_store_pd(lanes[3], add(mi.x, mul(torsion, n.x)));
+    _mm256_store_pd(lanes[4], add(mi.y, mul(torsion, n.y)));
+    _mm256_store_pd(lanes[5], add(mi.z, mul(torsion, n.z)));
+    _mm256_store_pd(lanes[6], sub(mj.x, mul(torsion, n.x)));
+    _mm256_store_pd(lanes[7], sub(mj.y, mul(torsion, n.y)));
+    _mm256_store_pd(lanes[8], sub(mj.z, mul(torsion, n.z)));
     for (int l = 0; l < 4; ++l) {
-        Load& load = load_[k0 + l];
-        load.fj = Vec3(out[0][l], out[1][l], out[2][l]);
-        load.mi = Vec3(out[3][l], out[4][l], out[5][l]);
-        load.mj = Vec3(out[6][l], out[7][l], out[8][l]);
+        Load& load = out[l];
+        load.fj = Vec3(lanes[0][l], lanes[1][l], lanes[2][l]);
+        load.mi = Vec3(lanes[3][l], lanes[4][l], lanes[5][l]);
+        load.mj = Vec3(lanes[6][l], lanes[7][l], lanes[8][l]);
     }
     if constexpr (kCheckStrength) {
         const __m256d rb = _mm256_loadu_pd(&rb_[k0]);
@@ -215,56 +280,77 @@ void CohesiveBeams::loads_of_four(const ElementState& s, Index k0, std::vector<I
             if (over_mask & (1 << l)) over->push_back(k0 + l);
     }
 #else
-    for (Index k = k0; k < k0 + 4; ++k)
-        loads_of_one<kCheckStrength>(s, k, over);
+    for (Index l = 0; l < 4; ++l)
+        loads_of_one<kCheckStrength>(s, k0 + l, out + l, over);
 #endif
 }
 
-// One parallel region: each thread computes its block of beams, four at a time,
-// waits for the others (the loop's barrier), then sums the beams of its block of
-// elements.
-template <bool kCheckStrength> void CohesiveBeams::forces(ElementState& s) {
-    const Index nb = size(), n = s.size(), groups = (nb + 3) / 4;
-    if (kCheckStrength) {
-        over_.resize(static_cast<size_t>(omp_get_max_threads()));
-        for (auto& over : over_)
-            over.clear(); // keeps the capacity: no allocation per step
-    }
-#pragma omp parallel
-    {
-        // Static schedule: thread t takes the t-th block of beams, so the per-thread
-        // lists joined in thread order are in increasing beam index.
-        std::vector<Index>* over =
-            kCheckStrength ? &over_[static_cast<size_t>(omp_get_thread_num())] : nullptr;
-#pragma omp for schedule(static)
-        for (Index g = 0; g < groups; ++g) {
-            const Index k0 = 4 * g;
+template <bool kCheckStrength, class Out>
+void CohesiveBeams::loads_of_list(const ElementState& s, const Index* list, Index n, Out out,
+                                  std::vector<Index>* over) {
+    Index m = 0;
+    while (m < n) {
+        const Index k = list[m];
+        // Four consecutive intact beams go through the vector path.
+        if (m + 4 <= n && list[m + 3] == k + 3 && !one_at_a_time_) {
             std::uint32_t broken4 = 1;
-            if (k0 + 4 <= nb) std::memcpy(&broken4, &broken_[k0], 4);
-            if (broken4 == 0 && !one_at_a_time_) {
-                loads_of_four<kCheckStrength>(s, k0, over);
+            std::memcpy(&broken4, &broken_[k], 4);
+            if (broken4 == 0 && &out(m + 3) == &out(m) + 3) {
+                loads_of_four<kCheckStrength>(s, k, &out(m), over);
+                m += 4;
                 continue;
             }
-            // A group with a broken beam, or the last, partial one.
-            for (Index k = k0; k < std::min(k0 + 4, nb); ++k)
-                if (!broken_[k]) loads_of_one<kCheckStrength>(s, k, over);
         }
-#pragma omp for schedule(static)
-        for (Index e = 0; e < n; ++e) {
-            Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-            for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
-                const Index g = gather_[p];
-                const Load& l = load_[g >> 1];
-                if (g & 1) {
-                    f += l.fj;
-                    t += l.mj;
-                } else {
-                    f -= l.fj;
-                    t += l.mi;
+        if (!broken_[k])
+            loads_of_one<kCheckStrength>(s, k, &out(m), over);
+        else
+            out(m) = Load{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}; // a halo copy: keep zero
+        ++m;
+    }
+}
+
+// One parallel region and no barrier inside it (schedule_): each slot computes its
+// halo, then chunk by chunk the beams it owns and the sums of the chunk's elements.
+template <bool kCheckStrength> void CohesiveBeams::forces(ElementState& s) {
+    const int threads = omp_get_max_threads();
+    if (schedule_.threads != threads) build_schedule(threads);
+    if (kCheckStrength)
+        for (auto& over : over_)
+            over.clear(); // keeps the capacity: no allocation per step
+    const Schedule& sc = schedule_;
+#pragma omp parallel num_threads(threads)
+    {
+        // Should the runtime give fewer threads, each takes whole slots.
+        const int nt = omp_get_num_threads();
+        for (int slot = omp_get_thread_num(); slot < threads; slot += nt) {
+            std::vector<Index>* over = kCheckStrength ? &over_[static_cast<size_t>(slot)] : nullptr;
+            const Index h0 = sc.slot_halo[slot];
+            loads_of_list<false>(
+                s, sc.halo.data() + h0, sc.slot_halo[slot + 1] - h0,
+                [&](Index m) -> Load& { return halo_load_[static_cast<size_t>(h0 + m)]; }, nullptr);
+            for (Index c = sc.slot_chunk[slot]; c < sc.slot_chunk[slot + 1]; ++c) {
+                const Index* list = sc.compute.data() + sc.chunk_beam[c];
+                loads_of_list<kCheckStrength>(
+                    s, list, sc.chunk_beam[c + 1] - sc.chunk_beam[c],
+                    [&](Index m) -> Load& { return load_[static_cast<size_t>(list[m])]; }, over);
+                for (Index e = sc.chunk_element[c]; e < sc.chunk_element[c + 1]; ++e) {
+                    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+                    for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
+                        const Index g = sc.gather[p];
+                        const Load& l = (g & 2) ? halo_load_[static_cast<size_t>(g >> 2)]
+                                                : load_[static_cast<size_t>(g >> 2)];
+                        if (g & 1) {
+                            f += l.fj;
+                            t += l.mj;
+                        } else {
+                            f -= l.fj;
+                            t += l.mi;
+                        }
+                    }
+                    s.f[e] += f;
+                    s.torque[e] += t;
                 }
             }
-            s.f[e] += f;
-            s.torque[e] += t;
         }
     }
 }
@@ -288,6 +374,7 @@ std::vector<Index> CohesiveBeams::apply_failure(double time) {
         }
         over.clear();
     }
+    std::sort(now.begin(), now.end()); // the slots' lists follow chunks, not beam index
     return now;
 }
 
@@ -346,8 +433,12 @@ std::size_t CohesiveBeams::memory_bytes() const {
                     capacity_bytes(j_) + capacity_bytes(rb_) + capacity_bytes(e_) +
                     capacity_bytes(nu_) + capacity_bytes(strength_) + capacity_bytes(break_time_) +
                     capacity_bytes(sigma_vm_) + capacity_bytes(sigma_) + capacity_bytes(tau_) +
-                    capacity_bytes(broken_) + capacity_bytes(gather_) +
-                    capacity_bytes(inc_.offset) + capacity_bytes(inc_.beam);
+                    capacity_bytes(broken_) + capacity_bytes(halo_load_) +
+                    capacity_bytes(inc_.offset) + capacity_bytes(inc_.beam) +
+                    capacity_bytes(schedule_.slot_chunk) + capacity_bytes(schedule_.chunk_element) +
+                    capacity_bytes(schedule_.chunk_beam) + capacity_bytes(schedule_.compute) +
+                    capacity_bytes(schedule_.slot_halo) + capacity_bytes(schedule_.halo) +
+                    capacity_bytes(schedule_.gather);
     for (const auto& over : over_)
         n += capacity_bytes(over);
     return n;

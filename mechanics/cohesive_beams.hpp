@@ -39,7 +39,8 @@ class CohesiveBeams {
     Index size() const { return static_cast<Index>(hot_.size()); }
     /// Adds beam forces and torques into s.f and s.torque (which the caller set).
     /// Per-beam results go to per-beam arrays in parallel; each element then sums its
-    /// own beams in a fixed order, so the result does not depend on the thread count.
+    /// own beams in a fixed order (increasing beam index), so the result does not
+    /// depend on the thread count.
     /// When some beam has a finite strength, it also notes the intact beams whose von
     /// Mises stress now exceeds their strength, for apply_failure.
     void add_forces(ElementState& s);
@@ -104,12 +105,39 @@ class CohesiveBeams {
         Vec3 fj, mi, mj;
     };
     template <bool kCheckStrength> void forces(ElementState& s);
-    /// The loads of beam k, and of beams k0 .. k0 + 3 at once (AVX2 where the
-    /// build has it); beams over their strength go to *over.
+    /// The loads of beam k into *out, and of beams k0 .. k0 + 3 at once into out[0..3]
+    /// (AVX2 where the build has it); beams over their strength go to *over.
     template <bool kCheckStrength>
-    void loads_of_one(const ElementState& s, Index k, std::vector<Index>* over);
+    void loads_of_one(const ElementState& s, Index k, Load* out, std::vector<Index>* over);
     template <bool kCheckStrength>
-    void loads_of_four(const ElementState& s, Index k0, std::vector<Index>* over);
+    void loads_of_four(const ElementState& s, Index k0, Load* out, std::vector<Index>* over);
+    /// The loads of the intact beams in list[0 .. n), four at a time where four
+    /// consecutive beams are; out(m) is where list[m]'s load goes.
+    template <bool kCheckStrength, class Out>
+    void loads_of_list(const ElementState& s, const Index* list, Index n, Out out,
+                       std::vector<Index>* over);
+
+    /// How add_forces splits the work over `threads` slots, so that no slot waits for
+    /// another: each slot owns a range of elements, cut into chunks of about
+    /// kChunkIncidences beam ends that are computed and then summed while their loads
+    /// are still in cache. A beam is computed in the chunk of its lower element; a
+    /// slot that also needs a beam owned by an earlier slot (its halo) computes it
+    /// again into its own buffer, the same operations on the same inputs, so every
+    /// element sums the same values in the same order on any thread count.
+    struct Schedule {
+        int threads = 0;
+        std::vector<Index> slot_chunk;    ///< slot s: chunks [slot_chunk[s], slot_chunk[s+1])
+        std::vector<Index> chunk_element; ///< chunk c: elements [chunk_element[c], ... [c+1])
+        std::vector<Index> chunk_beam;    ///< chunk c: compute[chunk_beam[c] .. [c+1])
+        std::vector<Index> compute;       ///< beams each chunk computes, increasing in a chunk
+        std::vector<Index> slot_halo;     ///< slot s: halo[slot_halo[s] .. [s+1])
+        std::vector<Index> halo;          ///< beams each slot computes again, increasing
+        /// Per beam end, in the order of inc_: 4 x (beam, or halo position) + 2 if
+        /// from the halo + 1 if the element is the beam's second end.
+        std::vector<Index> gather;
+    };
+    static constexpr Index kChunkIncidences = 4096;
+    void build_schedule(int threads);
     /// A broken beam carries nothing: its loads (kept at zero, so the gather needs no
     /// test) and stresses read zero.
     void clear(Index k);
@@ -122,11 +150,10 @@ class CohesiveBeams {
     std::vector<unsigned char> broken_;
     Index breakable_ = 0; ///< beams with a finite strength
     bool one_at_a_time_ = false;
-    std::vector<std::vector<Index>> over_; ///< per thread: beams over strength
-    /// Per element, in the order of inc_: 2 k + 1 if the element is beam k's second
-    /// end, 2 k if its first.
-    std::vector<Index> gather_;
+    std::vector<std::vector<Index>> over_; ///< per slot: beams over strength
     core::Incidence inc_;
+    Schedule schedule_;
+    std::vector<Load> halo_load_; ///< loads of the halo beams, in the order of schedule_.halo
 };
 
 } // namespace abrade::mechanics

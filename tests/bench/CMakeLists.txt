@@ -9,8 +9,10 @@ add_test(NAME bench_packing COMMAND bench_packing --benchmark_counters_tabular=t
 
 add_executable(bench_mechanics bench_mechanics.cpp)
 target_link_libraries(bench_mechanics PRIVATE abrade_mechanics benchmark::benchmark)
+# The short pass leaves out the half-sphere kernels (45 s of packing).
 add_test(NAME bench_mechanics COMMAND bench_mechanics --benchmark_counters_tabular=true
-                                      --benchmark_min_time=0.1)
+                                      --benchmark_min_time=0.1
+                                      --benchmark_filter=-HalfSphere)
 
 add_executable(bench_thermal bench_thermal.cpp)
 target_link_libraries(bench_thermal PRIVATE abrade_thermal benchmark::benchmark)

@@ -1,6 +1,7 @@
 // Beam kernel and whole mechanical step on the paper's bottom-zone body (a cap of
 // the 300 um grain up to a pressure-surface radius of 106 um, ~4,800 elements),
-// on one and two threads. Prints beam updates and element-steps per second.
+// on one and two threads; the beam and contact kernels also on the whole half
+// sphere. Prints beam updates and element-steps per second.
 #include "core/packing.hpp"
 #include "mechanics/integrator.hpp"
 #include "mechanics/time_step.hpp"
@@ -9,7 +10,9 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace abrade;
 using namespace abrade::mechanics;
@@ -26,11 +29,28 @@ const core::Body& bottom_zone() {
     }();
     return body;
 }
+// The paper's whole half sphere (41,671 elements; about 45 s to pack): how the
+// two-thread gain grows with the body (bench.sh runs it, CI's short pass does not).
+const core::Body& half_sphere() {
+    static const core::Body body = [] {
+        core::PackingParams p;
+        p.shape.kind = core::ShapeKind::HalfSphere;
+        p.shape.radius = 150e-6;
+        p.target_count = 41671;
+        return core::pack(p);
+    }();
+    return body;
+}
+// Fastest of the repetitions, beside the median: on a shared VM a repetition can only
+// be slowed by the neighbours, so the minimum is the code's own time and the median
+// what a run meets (bench.sh prints the two-thread gain from both).
+double fastest(const std::vector<double>& v) {
+    return *std::min_element(v.begin(), v.end());
+}
 } // namespace
 
-static void BM_BeamKernel(benchmark::State& state) {
+static void beam_kernel(benchmark::State& state, const core::Body& b) {
     omp_set_num_threads(static_cast<int>(state.range(0)));
-    const core::Body& b = bottom_zone();
     ElementState s = ElementState::at_rest(b.elements, 1.62e13);
     for (Index i = 0; i < s.size(); ++i)
         s.x[i] += 1e-9 * Vec3(std::sin(i), std::cos(i), 0.0);
@@ -47,7 +67,18 @@ static void BM_BeamKernel(benchmark::State& state) {
     state.counters["per_core"] = benchmark::Counter(updates / static_cast<double>(state.range(0)),
                                                     benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_BeamKernel)->Arg(1)->Arg(2)->UseRealTime();
+static void BM_BeamKernel(benchmark::State& state) {
+    beam_kernel(state, bottom_zone());
+}
+static void BM_BeamKernelHalfSphere(benchmark::State& state) {
+    beam_kernel(state, half_sphere());
+}
+BENCHMARK(BM_BeamKernel)->Arg(1)->Arg(2)->UseRealTime()->ComputeStatistics("min", fastest);
+BENCHMARK(BM_BeamKernelHalfSphere)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->ComputeStatistics("min", fastest);
 
 static void BM_MechanicalStep(benchmark::State& state) {
     omp_set_num_threads(static_cast<int>(state.range(0)));
@@ -70,13 +101,12 @@ static void BM_MechanicalStep(benchmark::State& state) {
     state.counters["per_core"] = benchmark::Counter(steps / static_cast<double>(state.range(0)),
                                                     benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_MechanicalStep)->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK(BM_MechanicalStep)->Arg(1)->Arg(2)->UseRealTime()->ComputeStatistics("min", fastest);
 
 // Contacts of the wear scene on the bottom-zone body: the plane, friction, pairs not
 // bonded (through the neighbour list) and adhesion, as every wear step runs them.
-static void BM_ContactForces(benchmark::State& state) {
+static void contact_forces(benchmark::State& state, const core::Body& b) {
     omp_set_num_threads(static_cast<int>(state.range(0)));
-    const core::Body& b = bottom_zone();
     ElementState s = ElementState::at_rest(b.elements, 1.62e13);
     CohesiveBeams beams(b.beams, b.elements, BeamSection{});
     WearContacts contacts(b.elements.radius, ContactParams{}, true, true, true, true);
@@ -94,7 +124,18 @@ static void BM_ContactForces(benchmark::State& state) {
     state.counters["per_core"] =
         benchmark::Counter(n / static_cast<double>(state.range(0)), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_ContactForces)->Arg(1)->Arg(2)->UseRealTime();
+static void BM_ContactForces(benchmark::State& state) {
+    contact_forces(state, bottom_zone());
+}
+static void BM_ContactForcesHalfSphere(benchmark::State& state) {
+    contact_forces(state, half_sphere());
+}
+BENCHMARK(BM_ContactForces)->Arg(1)->Arg(2)->UseRealTime()->ComputeStatistics("min", fastest);
+BENCHMARK(BM_ContactForcesHalfSphere)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->ComputeStatistics("min", fastest);
 
 // The neighbour-list rebuild (grid, sorted rows, the bond of every listed pair).
 static void BM_ContactSearch(benchmark::State& state) {
@@ -110,7 +151,7 @@ static void BM_ContactSearch(benchmark::State& state) {
         benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     state.counters["elements"] = b.elements.size();
 }
-BENCHMARK(BM_ContactSearch)->Arg(1)->Arg(2)->UseRealTime();
+BENCHMARK(BM_ContactSearch)->Arg(1)->Arg(2)->UseRealTime()->ComputeStatistics("min", fastest);
 
 // Memory the mechanics hold per element and per beam, from the sizes of their arrays
 // (element state, and the beam arrays of CohesiveBeams with its incidence).
