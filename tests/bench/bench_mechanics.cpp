@@ -42,8 +42,9 @@ const core::Body& half_sphere() {
     return body;
 }
 // Fastest of the repetitions, beside the median: on a shared VM a repetition can only
-// be slowed by the neighbours, so the minimum is the code's own time and the median
-// what a run meets (bench.sh prints the two-thread gain from both).
+// be slowed by the neighbours, so the minimum is its least disturbed time (bench.sh
+// prints the two-thread gain from both; when the host is busy for a whole run, both
+// are disturbed alike).
 double fastest(const std::vector<double>& v) {
     return *std::min_element(v.begin(), v.end());
 }
@@ -157,8 +158,9 @@ BENCHMARK(BM_ContactSearch)->Arg(1)->Arg(2)->UseRealTime()->ComputeStatistics("m
 // (element state, and the beam arrays of CohesiveBeams with its incidence).
 static void BM_BytesPerElementAndBeam(benchmark::State& state) {
     const core::Body& b = bottom_zone();
-    const ElementState s = ElementState::at_rest(b.elements, 1.62e13);
-    const CohesiveBeams beams(b.beams, b.elements, BeamSection{});
+    ElementState s = ElementState::at_rest(b.elements, 1.62e13);
+    CohesiveBeams beams(b.beams, b.elements, BeamSection{});
+    beams.add_forces(s); // the kernel's schedule is built at its first call
     for (auto _ : state)
         benchmark::DoNotOptimize(beams.size());
     // The body's own element arrays (radius, reference position) count too.
