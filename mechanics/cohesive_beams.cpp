@@ -301,10 +301,12 @@ void CohesiveBeams::loads_of_list(const ElementState& s, const Index* list, Inde
                 continue;
             }
         }
+        // A broken beam carries nothing: its own load stays zero (clear), but a halo
+        // slot may still hold what the beam carried before it broke.
         if (!broken_[k])
             loads_of_one<kCheckStrength>(s, k, &out(m), over);
         else
-            out(m) = Load{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()}; // a halo copy: keep zero
+            out(m) = Load{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
         ++m;
     }
 }

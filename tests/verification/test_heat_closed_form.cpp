@@ -15,7 +15,7 @@ using namespace abrade;
 using namespace abrade::thermal;
 
 namespace {
-constexpr double kT0 = 293.15;
+constexpr double kT0 = test::kRoomTemperature;
 
 core::Body box(double x, double y, double z, double r = 3e-6) {
     core::PackingParams p;
