@@ -67,8 +67,8 @@ TensileResult virtual_tensile_test(const core::Body& sample, const BeamSection& 
     out.stress = -platen_force / area;
     out.platen_youngs_modulus = out.stress / strain;
     // Strains of the middle half, by least squares: axial from u_z against z (like an
-    // extensometer on the gauge length, so the stiffer layers at the platens do not
-    // count), lateral through the axis. In equilibrium every section carries the
+    // extensometer on the gauge length, so the layers at the platens do not count),
+    // lateral through the axis. In equilibrium every section carries the
     // platen force, so stress over the middle's strain is the material's modulus.
     double num = 0.0, den = 0.0, n = 0.0, sz = 0.0, su = 0.0, szz = 0.0, szu = 0.0;
     for (const Index i : middle) {

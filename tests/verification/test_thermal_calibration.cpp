@@ -2,9 +2,8 @@
 // on bulk bars, then checked on independent bars of the same size. Bulk means large
 // enough that the measured K no longer depends on the sample: smaller bars read
 // higher (README, "Thermal radius"). Every bar is packed at exactly the nominal
-// solid fraction (a target count scales the drawn radii): with a fixed mean radius
-// the draw alone moves a bar's fraction by about 0.6 % and its K by 2-3 %.
-// Too slow for the sanitizer build (scripts/sanitize.sh leaves this binary out).
+// solid fraction (conduction_bars.hpp). Too slow for the sanitizer build, which
+// does not build this binary (tests/verification/CMakeLists.txt).
 #include "conduction_bars.hpp"
 #include "thermal/conduction_test.hpp"
 
