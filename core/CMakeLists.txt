@@ -8,6 +8,7 @@ add_library(abrade_core
   body_builder.cpp
   progress.cpp
   stop_signal.cpp
+  thread_shares.cpp
 )
 target_link_libraries(abrade_core PUBLIC abrade_options Eigen3::Eigen OpenMP::OpenMP_CXX
                                   PRIVATE toml11::toml11)

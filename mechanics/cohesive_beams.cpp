@@ -101,13 +101,13 @@ void CohesiveBeams::build_schedule(int threads) {
     sc.threads = threads;
     const Index n = static_cast<Index>(inc_.offset.size()) - 1;
     const auto total = static_cast<double>(inc_.offset[n]);
-    // Slots: contiguous element ranges of about equal numbers of beam ends; chunks
-    // inside them of about kChunkIncidences.
+    // Slots: contiguous element ranges of beam ends in the shares of shares_ (equal
+    // at first); chunks inside them of about kChunkIncidences.
     std::vector<Index> slot_of(static_cast<size_t>(n)), chunk_of(static_cast<size_t>(n));
     sc.slot_chunk.push_back(0);
     Index e = 0;
     for (int slot = 0; slot < threads; ++slot) {
-        const auto end_ends = static_cast<Index>(total * (slot + 1) / threads);
+        const auto end_ends = static_cast<Index>(total * shares_.before(slot + 1));
         Index stop = slot + 1 == threads ? n : e;
         while (stop < n && inc_.offset[stop] < end_ends)
             ++stop;
@@ -315,7 +315,10 @@ void CohesiveBeams::loads_of_list(const ElementState& s, const Index* list, Inde
 // halo, then chunk by chunk the beams it owns and the sums of the chunk's elements.
 template <bool kCheckStrength> void CohesiveBeams::forces(ElementState& s) {
     const int threads = omp_get_max_threads();
-    if (schedule_.threads != threads) build_schedule(threads);
+    if (schedule_.threads != threads) {
+        if (shares_.threads() != threads) shares_ = core::ThreadShares(threads);
+        build_schedule(threads);
+    }
     if (kCheckStrength)
         for (auto& over : over_)
             over.clear(); // keeps the capacity: no allocation per step
@@ -325,6 +328,7 @@ template <bool kCheckStrength> void CohesiveBeams::forces(ElementState& s) {
         // Should the runtime give fewer threads, each takes whole slots.
         const int nt = omp_get_num_threads();
         for (int slot = omp_get_thread_num(); slot < threads; slot += nt) {
+            const double start = omp_get_wtime();
             std::vector<Index>* over = kCheckStrength ? &over_[static_cast<size_t>(slot)] : nullptr;
             const Index h0 = sc.slot_halo[slot];
             loads_of_list<false>(
@@ -353,8 +357,17 @@ template <bool kCheckStrength> void CohesiveBeams::forces(ElementState& s) {
                     s.torque[e] += t;
                 }
             }
+            shares_.record(slot, omp_get_wtime() - start);
         }
     }
+    // A new split costs about one call; the shares move only for a gain of 3 %.
+    if (shares_.update()) build_schedule(threads);
+}
+
+void CohesiveBeams::set_thread_shares(const std::vector<double>& shares) {
+    shares_ = core::ThreadShares(static_cast<int>(shares.size()));
+    shares_.set(shares);
+    build_schedule(shares_.threads());
 }
 
 void CohesiveBeams::add_forces(ElementState& s) {

@@ -19,6 +19,7 @@
 #include "core/beam_store.hpp"
 #include "core/element_store.hpp"
 #include "core/incidence.hpp"
+#include "core/thread_shares.hpp"
 #include "mechanics/element_state.hpp"
 
 #include <vector>
@@ -85,6 +86,11 @@ class CohesiveBeams {
     /// Computes the loads one beam at a time only (no four-at-a-time path), for the
     /// test that both paths agree bit for bit.
     void set_one_at_a_time(bool on) { one_at_a_time_ = on; }
+    /// Splits the next calls' beams over shares.size() threads in these shares of
+    /// the beam ends (they then adapt to the threads' speeds), for the test that the
+    /// split does not change a bit of the forces.
+    void set_thread_shares(const std::vector<double>& shares);
+    const core::ThreadShares& thread_shares() const { return shares_; }
     /// Per-beam force on the second end and moments on both ends, of the last
     /// add_forces (for that test).
     Vec3 load_on_second(Index k) const { return load_[k].fj; }
@@ -118,7 +124,8 @@ class CohesiveBeams {
                        std::vector<Index>* over);
 
     /// How add_forces splits the work over `threads` slots, so that no slot waits for
-    /// another: each slot owns a range of elements, cut into chunks of about
+    /// another: each slot owns a range of elements (its share of the beam ends, from
+    /// shares_, which follows the threads' measured speeds), cut into chunks of about
     /// kChunkIncidences beam ends that are computed and then summed while their loads
     /// are still in cache. A beam is computed in the chunk of its lower element; a
     /// slot that also needs a beam owned by an earlier slot (its halo) computes it
@@ -153,6 +160,7 @@ class CohesiveBeams {
     std::vector<std::vector<Index>> over_; ///< per slot: beams over strength
     core::Incidence inc_;
     Schedule schedule_;
+    core::ThreadShares shares_;   ///< each slot's share of the beam ends
     std::vector<Load> halo_load_; ///< loads of the halo beams, in the order of schedule_.halo
 };
 

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <numeric>
 
+#include <omp.h>
+
 namespace abrade::mechanics {
 
 WearContacts::WearContacts(std::vector<double> radius, const ContactParams& params, bool plane,
                            bool friction, bool pairs, bool adhesion)
     : radius_(std::move(radius)), p_(params), plane_(plane), friction_(friction), pairs_(pairs),
-      adhesion_(adhesion), plane_fn_(radius_.size(), 0.0) {
+      adhesion_(adhesion), zeta_(params.damping_ratio()), plane_fn_(radius_.size(), 0.0) {
     const double mean =
         std::accumulate(radius_.begin(), radius_.end(), 0.0) / static_cast<double>(radius_.size());
     skin_ = 0.3 * mean;
@@ -66,62 +68,88 @@ void WearContacts::restore_list(std::vector<Vec3> x_at_build, long rebuilds,
     if (pairs_ && x_at_build_.size() == radius_.size()) rebuild(x_at_build_, beams);
 }
 
+// Inlined into the force loop: a call per element cost 30 % of the kernel.
+[[gnu::always_inline]] inline Vec3 WearContacts::force_on(const ElementState& s, Index i,
+                                                          const std::vector<unsigned char>& third,
+                                                          const CohesiveBeams* beams) {
+    const double zeta = zeta_, k = p_.stiffness;
+    Vec3 f = Vec3::Zero();
+    const double ri = radius_[i];
+    plane_fn_[i] = 0.0;
+    if (plane_) {
+        const double gap = s.x[i].z() - ri;
+        double fn = 0.0;
+        if (gap < 0) {
+            const double c = 2.0 * zeta * std::sqrt(k * s.mass[i]);
+            fn = std::max(0.0, -k * gap - c * s.v[i].z());
+        }
+        if (adhesion_ && third[i] && gap < p_.adhesion_range * ri)
+            f.z() -= p_.adhesion_plane * k * ri;
+        f.z() += fn;
+        plane_fn_[i] = fn;
+        if (friction_ && fn > 0)
+            f += (third[i] ? p_.friction_third : p_.friction) * fn * p_.sliding_direction;
+    }
+    if (pairs_) {
+        for (Index p = list_.offset[i]; p < list_.offset[i + 1]; ++p) {
+            const Index j = list_.index[p];
+            // Most listed pairs are joined by an intact beam: skip them first.
+            const double reach = contact_reach(i, j, p, beams);
+            if (reach < 0) continue;
+            const double rj = radius_[j];
+            const Vec3 d = s.x[j] - s.x[i];
+            const double dist = d.norm();
+            const double r_eff = ri * rj / (ri + rj);
+            if (dist - (ri + rj) >= p_.adhesion_range * r_eff) continue;
+            const double gap = dist - reach;
+            const bool sticky = adhesion_ && (third[i] || third[j]);
+            if (gap >= 0 && !(sticky && gap < p_.adhesion_range * r_eff)) continue;
+            const Vec3 nij = d / dist; // from i to j
+            if (gap < 0) {
+                const double m = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
+                const double vn = (s.v[j] - s.v[i]).dot(nij); // > 0 separating
+                const double fn = std::max(0.0, -k * gap - 2.0 * zeta * std::sqrt(k * m) * vn);
+                f -= fn * nij;
+                // Low friction between elements where a third-body element takes part.
+                if (third[i] || third[j]) {
+                    const Vec3 vt = (s.v[j] - s.v[i]) - vn * nij;
+                    const double vt_norm = vt.norm();
+                    if (vt_norm > 0) f += p_.friction_third * fn * vt / std::max(vt_norm, 1e-6);
+                }
+            }
+            if (sticky && gap < p_.adhesion_range * r_eff) f += p_.adhesion * k * r_eff * nij;
+        }
+    }
+    return f;
+}
+
 void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>& third,
                               const CohesiveBeams* beams) {
     const Index n = s.size();
-    const double zeta = p_.damping_ratio(), k = p_.stiffness;
     if (pairs_) maybe_rebuild(s, beams);
-#pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) {
-        Vec3 f = Vec3::Zero();
-        const double ri = radius_[i];
-        plane_fn_[i] = 0.0;
-        if (plane_) {
-            const double gap = s.x[i].z() - ri;
-            double fn = 0.0;
-            if (gap < 0) {
-                const double c = 2.0 * zeta * std::sqrt(k * s.mass[i]);
-                fn = std::max(0.0, -k * gap - c * s.v[i].z());
-            }
-            if (adhesion_ && third[i] && gap < p_.adhesion_range * ri)
-                f.z() -= p_.adhesion_plane * k * ri;
-            f.z() += fn;
-            plane_fn_[i] = fn;
-            if (friction_ && fn > 0)
-                f += (third[i] ? p_.friction_third : p_.friction) * fn * p_.sliding_direction;
+    const int threads = omp_get_max_threads();
+    if (shares_.threads() != threads) shares_ = core::ThreadShares(threads);
+    // The cost of an element: its list row and the plane.
+    const auto cost = [&](Index i) {
+        return pairs_ ? static_cast<double>(list_.offset[i] + i) : static_cast<double>(i);
+    };
+#pragma omp parallel num_threads(threads)
+    {
+        const int nt = omp_get_num_threads();
+        for (int t = omp_get_thread_num(); t < threads; t += nt) {
+            const double start = omp_get_wtime();
+            const Index last = core::split_at(n, shares_.before(t + 1), cost);
+            for (Index i = core::split_at(n, shares_.before(t), cost); i < last; ++i)
+                s.f[i] += force_on(s, i, third, beams);
+            shares_.record(t, omp_get_wtime() - start);
         }
-        if (pairs_) {
-            for (Index p = list_.offset[i]; p < list_.offset[i + 1]; ++p) {
-                const Index j = list_.index[p];
-                // Most listed pairs are joined by an intact beam: skip them first.
-                const double reach = contact_reach(i, j, p, beams);
-                if (reach < 0) continue;
-                const double rj = radius_[j];
-                const Vec3 d = s.x[j] - s.x[i];
-                const double dist = d.norm();
-                const double r_eff = ri * rj / (ri + rj);
-                if (dist - (ri + rj) >= p_.adhesion_range * r_eff) continue;
-                const double gap = dist - reach;
-                const bool sticky = adhesion_ && (third[i] || third[j]);
-                if (gap >= 0 && !(sticky && gap < p_.adhesion_range * r_eff)) continue;
-                const Vec3 nij = d / dist; // from i to j
-                if (gap < 0) {
-                    const double m = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
-                    const double vn = (s.v[j] - s.v[i]).dot(nij); // > 0 separating
-                    const double fn = std::max(0.0, -k * gap - 2.0 * zeta * std::sqrt(k * m) * vn);
-                    f -= fn * nij;
-                    // Low friction between elements where a third-body element takes part.
-                    if (third[i] || third[j]) {
-                        const Vec3 vt = (s.v[j] - s.v[i]) - vn * nij;
-                        const double vt_norm = vt.norm();
-                        if (vt_norm > 0) f += p_.friction_third * fn * vt / std::max(vt_norm, 1e-6);
-                    }
-                }
-                if (sticky && gap < p_.adhesion_range * r_eff) f += p_.adhesion * k * r_eff * nij;
-            }
-        }
-        s.f[i] += f;
     }
+    shares_.update();
+}
+
+void WearContacts::set_thread_shares(const std::vector<double>& shares) {
+    shares_ = core::ThreadShares(static_cast<int>(shares.size()));
+    shares_.set(shares);
 }
 
 double WearContacts::elastic_energy(const ElementState& s, const CohesiveBeams* beams) {

@@ -6,6 +6,7 @@
 // does not depend on the thread count).
 #include "core/incidence.hpp"
 #include "core/neighbour_grid.hpp"
+#include "core/thread_shares.hpp"
 #include "mechanics/cohesive_beams.hpp"
 #include "mechanics/contact_laws.hpp"
 
@@ -36,6 +37,11 @@ class WearContacts {
     /// hold some, which the energy watch counts as available.
     double elastic_energy(const ElementState& s, const CohesiveBeams* beams);
     long rebuilds() const { return rebuilds_; }
+    /// Splits the next calls' elements over shares.size() threads in these shares
+    /// (they then adapt to the threads' speeds), for the test that the split does
+    /// not change a bit of the forces.
+    void set_thread_shares(const std::vector<double>& shares);
+    const core::ThreadShares& thread_shares() const { return shares_; }
     /// Positions at the last list rebuild; a restart rebuilds the same list from them.
     const std::vector<Vec3>& positions_at_rebuild() const { return x_at_build_; }
     void restore_list(std::vector<Vec3> x_at_build, long rebuilds, const CohesiveBeams* beams);
@@ -50,10 +56,14 @@ class WearContacts {
     /// stored energy, and must not kick the pair apart when the beam goes.
     double contact_reach(Index i, Index j, Index p, const CohesiveBeams* beams) const;
     void rebuild(const std::vector<Vec3>& x, const CohesiveBeams* beams);
+    /// Plane and pair forces on element i (sets plane_fn_[i]).
+    Vec3 force_on(const ElementState& s, Index i, const std::vector<unsigned char>& third,
+                  const CohesiveBeams* beams);
 
     std::vector<double> radius_;
     ContactParams p_;
     bool plane_, friction_, pairs_, adhesion_;
+    double zeta_; ///< damping ratio from the restitution
     std::vector<double> plane_fn_;
     core::NeighbourList list_;
     /// Per list entry, the beam joining the pair or -1: found once per rebuild, so
@@ -62,6 +72,7 @@ class WearContacts {
     std::vector<Vec3> x_at_build_;
     double skin_ = 0.0;
     long rebuilds_ = 0;
+    core::ThreadShares shares_; ///< the force loop's split of the elements over threads
 };
 
 } // namespace abrade::mechanics

@@ -1,0 +1,139 @@
+// How the force kernels split their work over threads (core/thread_shares.hpp):
+// the shares move toward equal times from measured ones, and no split changes a
+// bit of the forces, so a kernel may follow the cores' speeds freely.
+#include "core/packing.hpp"
+#include "core/thread_shares.hpp"
+#include "mechanics/cohesive_beams.hpp"
+#include "mechanics/wear_contacts.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <random>
+
+using namespace abrade;
+using namespace abrade::mechanics;
+
+TEST(ThreadShares, MoveTowardEqualTimes) {
+    core::ThreadShares shares(2);
+    EXPECT_DOUBLE_EQ(shares.before(1), 0.5);
+    // Thread 0 takes twice as long for the same work: at the end of the window it
+    // should get a third, thread 1 two thirds.
+    for (long call = 1; call <= core::ThreadShares::kWindow; ++call) {
+        shares.record(0, 2e-6);
+        shares.record(1, 1e-6);
+        EXPECT_EQ(shares.update(), call == core::ThreadShares::kWindow) << "call " << call;
+    }
+    EXPECT_NEAR(shares.before(1), 1.0 / 3.0, 1e-12);
+    EXPECT_DOUBLE_EQ(shares.before(2), 1.0);
+    // Now both take equal times: nothing moves.
+    for (long call = 1; call <= core::ThreadShares::kWindow; ++call) {
+        shares.record(0, 1e-6);
+        shares.record(1, 1e-6);
+        EXPECT_FALSE(shares.update());
+    }
+    EXPECT_NEAR(shares.before(1), 1.0 / 3.0, 1e-12);
+}
+
+TEST(ThreadShares, SmallGainsDoNotMoveTheSplit) {
+    core::ThreadShares shares(2);
+    // 2 % apart: balancing would save 1 % of the slower thread's time, below kMinGain.
+    for (long call = 1; call <= core::ThreadShares::kWindow; ++call) {
+        shares.record(0, 1.02e-6);
+        shares.record(1, 1.00e-6);
+        EXPECT_FALSE(shares.update());
+    }
+    EXPECT_DOUBLE_EQ(shares.before(1), 0.5);
+}
+
+TEST(ThreadShares, NoThreadStarves) {
+    core::ThreadShares shares(2);
+    for (long call = 1; call <= core::ThreadShares::kWindow; ++call) {
+        shares.record(0, 1.0);
+        shares.record(1, 1e-9);
+        shares.update();
+    }
+    EXPECT_GE(shares.before(1), 0.999 * core::ThreadShares::kMinShare / 2);
+    EXPECT_THROW(shares.set({0.5, 0.0}), std::invalid_argument);
+}
+
+TEST(ThreadShares, SplitFindsTheShareBoundary) {
+    // Costs 0, 1, 3, 6, 10 ... (element i costs i): the first index whose cost
+    // reaches the fraction.
+    const auto cost = [](Index i) { return static_cast<double>(i * (i + 1) / 2); };
+    EXPECT_EQ(core::split_at(10, 0.0, cost), 0);
+    EXPECT_EQ(core::split_at(10, 1.0, cost), 10);
+    EXPECT_EQ(core::split_at(10, 0.5, cost), 7); // cost(10) = 55; cost(7) = 28 >= 27.5
+}
+
+namespace {
+core::Body small_body() {
+    core::PackingParams p;
+    p.shape.kind = core::ShapeKind::Sphere;
+    p.shape.radius = 30e-6;
+    p.target_count = 800;
+    return core::pack(p);
+}
+// The body moved and turned at random, and lowered onto the plane z = 0.
+ElementState disturbed(const core::Body& body) {
+    ElementState s = ElementState::at_rest(body.elements, 1e13);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (Index i = 0; i < s.size(); ++i) {
+        s.x[i] += 2e-8 * Vec3(u(rng), u(rng), u(rng)) - Vec3(0, 0, 30e-6 - 1e-6);
+        s.v[i] = 1e-3 * Vec3(u(rng), u(rng), u(rng));
+        s.q[i] = Quat(Eigen::AngleAxisd(0.01 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()));
+    }
+    return s;
+}
+} // namespace
+
+TEST(ThreadShares, BeamForcesDoNotDependOnTheSplit) {
+    const core::Body body = small_body();
+    const ElementState s = disturbed(body);
+    omp_set_num_threads(1);
+    CohesiveBeams one(body.beams, body.elements, BeamSection{});
+    ElementState s1 = s;
+    one.add_forces(s1);
+    omp_set_num_threads(2);
+    for (const std::vector<double>& split :
+         {std::vector<double>{0.5, 0.5}, {0.15, 0.85}, {0.9, 0.1}}) {
+        CohesiveBeams two(body.beams, body.elements, BeamSection{});
+        two.set_thread_shares(split);
+        ElementState s2 = s;
+        two.add_forces(s2);
+        EXPECT_EQ(s2.f, s1.f) << "split " << split[0];
+        EXPECT_EQ(s2.torque, s1.torque) << "split " << split[0];
+    }
+    omp_set_num_threads(1);
+}
+
+TEST(ThreadShares, ContactForcesDoNotDependOnTheSplit) {
+    const core::Body body = small_body();
+    const ElementState s = disturbed(body);
+    std::vector<unsigned char> third(static_cast<size_t>(s.size()), 0);
+    for (Index i = 0; i < s.size(); i += 5)
+        third[static_cast<size_t>(i)] = 1;
+    // No beams: every listed pair is a contact, so the packing's overlaps and the
+    // plane give forces on many elements.
+    omp_set_num_threads(1);
+    WearContacts one(body.elements.radius, ContactParams{}, true, true, true, true);
+    ElementState s1 = s;
+    one.add_forces(s1, third, nullptr);
+    Index touched = 0;
+    for (Index i = 0; i < s.size(); ++i)
+        touched += s1.f[i] != s.f[i] ? 1 : 0;
+    ASSERT_GT(touched, s.size() / 2);
+    ASSERT_GT(one.touching(), 0);
+    omp_set_num_threads(2);
+    for (const std::vector<double>& split :
+         {std::vector<double>{0.5, 0.5}, {0.2, 0.8}, {0.95, 0.05}}) {
+        WearContacts two(body.elements.radius, ContactParams{}, true, true, true, true);
+        two.set_thread_shares(split);
+        ElementState s2 = s;
+        two.add_forces(s2, third, nullptr);
+        EXPECT_EQ(s2.f, s1.f) << "split " << split[0];
+        EXPECT_EQ(two.plane_normal_force(), one.plane_normal_force()) << "split " << split[0];
+    }
+    omp_set_num_threads(1);
+}
