@@ -63,6 +63,7 @@ static void beam_kernel(benchmark::State& state, const core::Body& b) {
     const double updates =
         static_cast<double>(beams.size()) * static_cast<double>(state.iterations());
     state.counters["threads"] = static_cast<double>(state.range(0));
+    state.counters["share0"] = beams.thread_shares().before(1); // thread 0's, after adapting
     state.counters["beams"] = beams.size();
     state.counters["beam_updates_per_s"] = benchmark::Counter(updates, benchmark::Counter::kIsRate);
     state.counters["per_core"] = benchmark::Counter(updates / static_cast<double>(state.range(0)),
@@ -121,6 +122,7 @@ static void contact_forces(benchmark::State& state, const core::Body& b) {
     }
     const double n = static_cast<double>(s.size()) * static_cast<double>(state.iterations());
     state.counters["threads"] = static_cast<double>(state.range(0));
+    state.counters["share0"] = contacts.thread_shares().before(1);
     state.counters["element_updates_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
     state.counters["per_core"] =
         benchmark::Counter(n / static_cast<double>(state.range(0)), benchmark::Counter::kIsRate);
