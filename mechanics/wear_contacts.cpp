@@ -126,23 +126,61 @@ void WearContacts::restore_list(std::vector<Vec3> x_at_build, long rebuilds,
 void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>& third,
                               const CohesiveBeams* beams) {
     const Index n = s.size();
-    if (pairs_) maybe_rebuild(s, beams);
     const int threads = omp_get_max_threads();
     if (shares_.threads() != threads) shares_ = core::ThreadShares(threads);
+    if (pairs_ && x_at_build_.size() != s.x.size()) maybe_rebuild(s, beams); // the first list
+    worst_.assign(static_cast<size_t>(threads), 0.0);
+    check_time_.assign(static_cast<size_t>(threads), 0.0);
     // The cost of an element: its list row and the plane.
     const auto cost = [&](Index i) {
         return pairs_ ? static_cast<double>(list_.offset[i] + i) : static_cast<double>(i);
     };
+    // One parallel region: each thread checks how far its own elements moved since
+    // the list was built, and, once all have (one barrier), computes their forces
+    // unless some element moved past half the skin. Then, rarely, the list is rebuilt
+    // outside and the forces computed in a second region. (Two regions every call
+    // cost a tenth of this kernel on two threads.)
+    bool stale = false;
+    const auto pass = [&](bool check) {
 #pragma omp parallel num_threads(threads)
-    {
-        const int nt = omp_get_num_threads();
-        for (int t = omp_get_thread_num(); t < threads; t += nt) {
-            const double start = omp_get_wtime();
-            const Index last = core::split_at(n, shares_.before(t + 1), cost);
-            for (Index i = core::split_at(n, shares_.before(t), cost); i < last; ++i)
-                s.f[i] += force_on(s, i, third, beams);
-            shares_.record(t, omp_get_wtime() - start);
+        {
+            const int nt = omp_get_num_threads(), me = omp_get_thread_num();
+            if (check) {
+                for (int t = me; t < threads; t += nt) {
+                    const double start = omp_get_wtime();
+                    const Index last = core::split_at(n, shares_.before(t + 1), cost);
+                    double worst = 0.0;
+                    for (Index i = core::split_at(n, shares_.before(t), cost); i < last; ++i)
+                        worst = std::max(worst, (s.x[i] - x_at_build_[i]).squaredNorm());
+                    worst_[static_cast<size_t>(t)] = worst;
+                    check_time_[static_cast<size_t>(t)] = omp_get_wtime() - start;
+                }
+#pragma omp barrier
+            }
+            const double worst = *std::max_element(worst_.begin(), worst_.end());
+            // Skin covers the adhesion range too.
+            if (check && 4.0 * worst > skin_ * skin_) {
+                if (me == 0) stale = true;
+            } else {
+                for (int t = me; t < threads; t += nt) {
+                    const double start = omp_get_wtime();
+                    const Index last = core::split_at(n, shares_.before(t + 1), cost);
+                    for (Index i = core::split_at(n, shares_.before(t), cost); i < last; ++i)
+                        s.f[i] += force_on(s, i, third, beams);
+                    shares_.record(t,
+                                   check_time_[static_cast<size_t>(t)] + omp_get_wtime() - start);
+                }
+            }
         }
+    };
+    pass(pairs_);
+    if (stale) {
+        rebuild(s.x, beams);
+        x_at_build_ = s.x;
+        ++rebuilds_;
+        std::fill(worst_.begin(), worst_.end(), 0.0);
+        std::fill(check_time_.begin(), check_time_.end(), 0.0);
+        pass(false);
     }
     shares_.update();
 }

@@ -72,7 +72,9 @@ class WearContacts {
     std::vector<Vec3> x_at_build_;
     double skin_ = 0.0;
     long rebuilds_ = 0;
-    core::ThreadShares shares_; ///< the force loop's split of the elements over threads
+    core::ThreadShares shares_;      ///< the force loop's split of the elements over threads
+    std::vector<double> worst_;      ///< per share: largest squared move since the list was built
+    std::vector<double> check_time_; ///< per share: seconds of that check in this call
 };
 
 } // namespace abrade::mechanics

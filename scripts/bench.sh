@@ -25,16 +25,34 @@ for stat in median min; do
 done | sort
 # One thread pinned to each core in turn: on a shared VM the cores need not run
 # memory-bound kernels equally fast (a compute-only loop may not show it), and a
-# one-thread time then depends on which core it got. Two threads against the
-# faster core is the strict gain.
+# one-thread time then depends on which core it got. From these, the two cores'
+# combined speed, 1 / sum(1 / t_core), is the best two threads can do; the
+# efficiency is that bound over the two-thread time, and twice it is the gain the
+# same code would show on two equal cores. Four rounds of (each core alone, then
+# two threads), so the host's changes hit all three alike; medians.
 if command -v taskset > /dev/null; then
-  for cpu in $(seq 0 $(($(nproc) - 1))); do
-    echo "one thread on cpu $cpu:"
-    taskset -c "$cpu" "$build/tests/bench/bench_mechanics" \
-      --benchmark_filter='BM_(BeamKernel|ContactForces|MechanicalStep)/1/' \
-      --benchmark_repetitions=4 --benchmark_report_aggregates_only=true 2> /dev/null |
-      awk '/_median / { print "  " $1, $2, $3 }'
+  pinned=$(mktemp)
+  trap 'rm -f "$out" "$pinned"' EXIT
+  kernels='BM_(BeamKernel|ContactForces|MechanicalStep)'
+  for round in 1 2 3 4; do
+    for cpu in $(seq 0 $(($(nproc) - 1))) two; do
+      if [ "$cpu" = two ]; then
+        "$build/tests/bench/bench_mechanics" --benchmark_filter="$kernels/2/" 2> /dev/null
+      else
+        taskset -c "$cpu" "$build/tests/bench/bench_mechanics" --benchmark_filter="$kernels/1/" \
+          2> /dev/null
+      fi | awk -v cpu="$cpu" '/^BM_/ { split($1, p, "/"); print cpu, p[1], $2 }' >> "$pinned"
+    done
   done
+  sort -k1,1 -k2,2 -k3,3n "$pinned" |
+    awk '{ k = $1 " " $2; v[k, ++n[k]] = $3 }
+         END { for (k in n) { split(k, c, " "); m = v[k, int((n[k] + 1) / 2)];
+                 if (c[1] == "two") two[c[2]] = m; else { one[c[2], c[1]] = m; inv[c[2]] += 1 / m } }
+               for (b in two) {
+                 printf "%s: one thread", b
+                 for (cpu = 0; (b, cpu) in one; ++cpu) printf " on cpu %d %d ns,", cpu, one[b, cpu]
+                 printf " two threads %d ns: %.0f %% of the cores\x27 combined speed (%.2fx on equal cores)\n",
+                        two[b], 100 / inv[b] / two[b], 2 / inv[b] / two[b] } }' | sort
 fi
 "$build/tests/bench/bench_thermal" --benchmark_counters_tabular=true --benchmark_repetitions=3 \
   --benchmark_report_aggregates_only=true
