@@ -54,8 +54,11 @@ void WearContacts::maybe_rebuild(const ElementState& s, const CohesiveBeams* bea
     } else {
         worst = kInf;
     }
-    if (4.0 * worst <= skin_ * skin_) return;
-    // Skin covers the adhesion range too.
+    if (!past_half_skin(worst)) return;
+    renew_list(s, beams);
+}
+
+void WearContacts::renew_list(const ElementState& s, const CohesiveBeams* beams) {
     rebuild(s.x, beams);
     x_at_build_ = s.x;
     ++rebuilds_;
@@ -128,7 +131,7 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
     const Index n = s.size();
     const int threads = omp_get_max_threads();
     if (shares_.threads() != threads) shares_ = core::ThreadShares(threads);
-    if (pairs_ && x_at_build_.size() != s.x.size()) maybe_rebuild(s, beams); // the first list
+    if (pairs_ && x_at_build_.size() != s.x.size()) renew_list(s, beams); // the first list
     worst_.assign(static_cast<size_t>(threads), 0.0);
     check_time_.assign(static_cast<size_t>(threads), 0.0);
     // The cost of an element: its list row and the plane.
@@ -140,6 +143,7 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
     // unless some element moved past half the skin. Then, rarely, the list is rebuilt
     // outside and the forces computed in a second region. (Two regions every call
     // cost a tenth of this kernel on two threads.)
+    const auto first = [&](int t) { return core::split_at(n, shares_.before(t), cost); };
     bool stale = false;
     const auto pass = [&](bool check) {
 #pragma omp parallel num_threads(threads)
@@ -148,24 +152,22 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
             if (check) {
                 for (int t = me; t < threads; t += nt) {
                     const double start = omp_get_wtime();
-                    const Index last = core::split_at(n, shares_.before(t + 1), cost);
+                    const Index last = first(t + 1);
                     double worst = 0.0;
-                    for (Index i = core::split_at(n, shares_.before(t), cost); i < last; ++i)
+                    for (Index i = first(t); i < last; ++i)
                         worst = std::max(worst, (s.x[i] - x_at_build_[i]).squaredNorm());
                     worst_[static_cast<size_t>(t)] = worst;
                     check_time_[static_cast<size_t>(t)] = omp_get_wtime() - start;
                 }
 #pragma omp barrier
             }
-            const double worst = *std::max_element(worst_.begin(), worst_.end());
-            // Skin covers the adhesion range too.
-            if (check && 4.0 * worst > skin_ * skin_) {
+            if (check && past_half_skin(*std::max_element(worst_.begin(), worst_.end()))) {
                 if (me == 0) stale = true;
             } else {
                 for (int t = me; t < threads; t += nt) {
                     const double start = omp_get_wtime();
-                    const Index last = core::split_at(n, shares_.before(t + 1), cost);
-                    for (Index i = core::split_at(n, shares_.before(t), cost); i < last; ++i)
+                    const Index last = first(t + 1);
+                    for (Index i = first(t); i < last; ++i)
                         s.f[i] += force_on(s, i, third, beams);
                     shares_.record(t,
                                    check_time_[static_cast<size_t>(t)] + omp_get_wtime() - start);
@@ -175,9 +177,7 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
     };
     pass(pairs_);
     if (stale) {
-        rebuild(s.x, beams);
-        x_at_build_ = s.x;
-        ++rebuilds_;
+        renew_list(s, beams);
         std::fill(worst_.begin(), worst_.end(), 0.0);
         std::fill(check_time_.begin(), check_time_.end(), 0.0);
         pass(false);

@@ -50,6 +50,11 @@ class WearContacts {
     /// The beam joining i and j (intact or broken), or -1.
     Index beam_between(Index i, Index j, const CohesiveBeams* beams) const;
     void maybe_rebuild(const ElementState& s, const CohesiveBeams* beams);
+    /// The list rebuilt from the positions in s, which it is then measured against.
+    void renew_list(const ElementState& s, const CohesiveBeams* beams);
+    /// Whether an element that moved this far (squared, m^2) since the list was built
+    /// may have left it: half the skin (which covers the adhesion range too).
+    bool past_half_skin(double moved_squared) const { return 4.0 * moved_squared > skin_ * skin_; }
     /// Centre distance at which the pair (i, j) of list entry p touches, or -1 when an
     /// intact beam joins them. A pair whose beam broke touches at its packed distance
     /// when that was shorter than R_i + R_j: the packing's small overlaps are not

@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 using namespace abrade;
@@ -69,18 +71,22 @@ static void beam_kernel(benchmark::State& state, const core::Body& b) {
     state.counters["per_core"] = benchmark::Counter(updates / static_cast<double>(state.range(0)),
                                                     benchmark::Counter::kIsRate);
 }
-static void BM_BeamKernel(benchmark::State& state) {
-    beam_kernel(state, bottom_zone());
+
+// A kernel on the bottom zone (NAME) and on the half sphere (NAMEHalfSphere), on one
+// and two threads; the body is packed when the benchmark first runs.
+static void on_both_bodies(const std::string& name,
+                           void (*kernel)(benchmark::State&, const core::Body&)) {
+    for (const auto& [suffix, body] : {std::pair{std::string(), &bottom_zone},
+                                       std::pair{std::string("HalfSphere"), &half_sphere}})
+        benchmark::RegisterBenchmark(
+            (name + suffix).c_str(),
+            [kernel, body = body](benchmark::State& state) { kernel(state, body()); })
+            ->Arg(1)
+            ->Arg(2)
+            ->UseRealTime()
+            ->ComputeStatistics("min", fastest);
 }
-static void BM_BeamKernelHalfSphere(benchmark::State& state) {
-    beam_kernel(state, half_sphere());
-}
-BENCHMARK(BM_BeamKernel)->Arg(1)->Arg(2)->UseRealTime()->ComputeStatistics("min", fastest);
-BENCHMARK(BM_BeamKernelHalfSphere)
-    ->Arg(1)
-    ->Arg(2)
-    ->UseRealTime()
-    ->ComputeStatistics("min", fastest);
+const bool kBeamKernelRegistered = (on_both_bodies("BM_BeamKernel", beam_kernel), true);
 
 static void BM_MechanicalStep(benchmark::State& state) {
     omp_set_num_threads(static_cast<int>(state.range(0)));
@@ -127,18 +133,7 @@ static void contact_forces(benchmark::State& state, const core::Body& b) {
     state.counters["per_core"] =
         benchmark::Counter(n / static_cast<double>(state.range(0)), benchmark::Counter::kIsRate);
 }
-static void BM_ContactForces(benchmark::State& state) {
-    contact_forces(state, bottom_zone());
-}
-static void BM_ContactForcesHalfSphere(benchmark::State& state) {
-    contact_forces(state, half_sphere());
-}
-BENCHMARK(BM_ContactForces)->Arg(1)->Arg(2)->UseRealTime()->ComputeStatistics("min", fastest);
-BENCHMARK(BM_ContactForcesHalfSphere)
-    ->Arg(1)
-    ->Arg(2)
-    ->UseRealTime()
-    ->ComputeStatistics("min", fastest);
+const bool kContactForcesRegistered = (on_both_bodies("BM_ContactForces", contact_forces), true);
 
 // The neighbour-list rebuild (grid, sorted rows, the bond of every listed pair).
 static void BM_ContactSearch(benchmark::State& state) {
