@@ -7,6 +7,7 @@ add_library(abrade_core
   shape.cpp
   body_builder.cpp
   progress.cpp
+  state_io.cpp
   stop_signal.cpp
   thread_shares.cpp
 )

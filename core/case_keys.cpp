@@ -88,30 +88,8 @@ std::vector<KeySpec> make_keys() {
 
     // [effects]
     add("effects.list", T::StringList, "-", "[]",
-        "Effects the scene runs; nothing else is allocated or computed. Mechanics: beams "
-        "(cohesive beams), failure (von Mises), plane_contact (workpiece), friction "
-        "(Tangential Friction), pair_contact (elements not bonded), adhesion (third body), "
-        "load (pressure surface), two_zone (the paper's zones). Heat: conduction, flux, "
-        "convection, contact_flux (flux density over the elements touching the workpiece), "
-        "friction_heating (friction power into them), contact_conduction (heat through "
-        "element contacts that no intact beam joins, G = 2 K a). Coupling: temperature_stiffness "
-        "(E_mu follows E(T)), temperature_strength (sigma_f follows its table).")
-        .choices = {"adhesion",
-                    "beams",
-                    "conduction",
-                    "contact_conduction",
-                    "contact_flux",
-                    "convection",
-                    "failure",
-                    "flux",
-                    "friction",
-                    "friction_heating",
-                    "load",
-                    "pair_contact",
-                    "plane_contact",
-                    "temperature_stiffness",
-                    "temperature_strength",
-                    "two_zone"};
+        "Effects the scene runs; nothing else is allocated or computed. Each effect, what it "
+        "needs and excludes, and the keys it reads: `abrade effects` (docs/effects.md).");
 
     // [material]: macro properties, linear between the points
     add("material.temperatures", T::RealList, "degC", "[20.0, 200.0, 650.0]",
@@ -213,7 +191,11 @@ std::vector<KeySpec> make_keys() {
     positive(add("load.pressure", T::Real, "Pa", "105e6", "p_r on the pressure surface."));
     positive(add("load.pressure_radius", T::Real, "m", "",
                  "R_ps: F = p_r pi R_ps^2 (default: the radius of the body's flat top)."));
-    positive(add("workpiece.speed", T::Real, "m/s", "30.0", "Sliding speed s (along +x)."));
+    positive(add("workpiece.speed", T::Real, "m/s", "30.0",
+                 "Sliding speed s (friction power, friction_heating)."));
+    add("workpiece.sliding_direction", T::RealList, "-", "[1.0, 0.0, 0.0]",
+        "Direction the workpiece slides in, [x, y, 0] in its plane z = 0 (normalised); "
+        "friction acts along it.");
 
     // [calibration]: targets of `abrade calibrate`
     positive(add("calibration.youngs_modulus", T::Real, "Pa", "385e9",

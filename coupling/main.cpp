@@ -3,6 +3,7 @@
 #include "core/case_keys.hpp"
 #include "core/errors.hpp"
 #include "core/stop_signal.hpp"
+#include "coupling/effect_registry.hpp"
 #include "coupling/fit_key.hpp"
 #include "coupling/run_case.hpp"
 
@@ -40,6 +41,11 @@ int main(int argc, char** argv) {
     bool markdown = false;
     auto* keys = app.add_subcommand("keys", "List every case-file key with type, unit and doc");
     keys->add_flag("--markdown", markdown, "Print a Markdown table");
+
+    bool effects_markdown = false;
+    auto* effects = app.add_subcommand(
+        "effects", "List every effect with what it needs and excludes, its keys and its state");
+    effects->add_flag("--markdown", effects_markdown, "Print a Markdown table");
 
     abrade::coupling::FitOptions fit;
     auto* fitc = app.add_subcommand(
@@ -82,6 +88,8 @@ int main(int argc, char** argv) {
                       << r.measure << " (target " << fit.target << ", " << r.runs << " runs)\n";
         } else if (*keys) {
             std::cout << abrade::core::describe_keys(markdown);
+        } else if (*effects) {
+            std::cout << abrade::coupling::describe_effects(effects_markdown);
         }
         return 0;
     } catch (const abrade::InputError& e) {

@@ -7,10 +7,11 @@
 #include "core/progress.hpp"
 #include "core/series_table.hpp"
 #include "core/stop_signal.hpp"
-#include "coupling/thermal_scene.hpp"
-#include "coupling/wear_checkpoint.hpp"
-#include "coupling/wear_scene.hpp"
-#include "mechanics/tensile_test.hpp"
+#include "coupling/checkpoint.hpp"
+#include "coupling/effect_registry.hpp"
+#include "coupling/heat_stage.hpp"
+#include "coupling/scene.hpp"
+#include "mechanics/tensile_calibration.hpp"
 #include "viz/body_file.hpp"
 #include "viz/results_file.hpp"
 #include "viz/vtk_series.hpp"
@@ -69,19 +70,21 @@ Prepared prepare(const RunOptions& o) {
     if (c.has("sets.zone_height") && c.real("sets.zone_height") >= p.shape.bbox_max().z())
         c.fail("sets.zone_height", "the zone plane is at or above the body's top (" +
                                        std::to_string(p.shape.bbox_max().z()) + " m)");
-    std::vector<std::string> effects = c.strings("effects.list");
-    std::sort(effects.begin(), effects.end());
-    if (std::adjacent_find(effects.begin(), effects.end()) != effects.end())
-        c.fail("effects.list", "an effect is listed twice");
-    check_thermal_keys(c, p.shape, effects);
-    check_wear_keys(c, p.shape, effects);
+    const std::vector<std::string> effects = checked_effects(c);
+    check_effect_keys(c, p.shape, effects);
+    check_thermal_keys(c, p.shape);
+    const std::vector<double> slide = c.reals("workpiece.sliding_direction");
+    if (slide.size() != 3 || std::abs(slide[2]) > 0 ||
+        slide[0] * slide[0] + slide[1] * slide[1] == 0)
+        c.fail("workpiece.sliding_direction",
+               "expected [x, y, 0], a direction in the workpiece plane z = 0");
 
     if (!o.restart.empty()) {
-        if (!std::any_of(effects.begin(), effects.end(), is_mechanical))
+        if (!any_mechanical(effects))
             throw InputError(o.restart.string(), 0,
                              "restart: only scenes with mechanics are restarted (a thermal-only "
                              "run is short; run it again)");
-        (void)load_checkpoint(o.restart); // a missing or foreign file stops here
+        (void)read_checkpoint_header(o.restart); // a missing or foreign file stops here
     }
     fs::path out = results_dir(o, c);
     check_writable(out);
@@ -103,98 +106,6 @@ void write_json_atomically(const nlohmann::json& j, const fs::path& file) {
 void check_case(const RunOptions& options) {
     (void)prepare(options);
 }
-
-namespace {
-
-// The thermal-only scene (mechanics and contacts come with the wear scene).
-nlohmann::json run_thermal_scene(const core::CaseFile& c, const core::Body& body,
-                                 const std::vector<std::string>& effects, const fs::path& out,
-                                 bool quiet, nlohmann::json& stage_s) {
-    const auto t_build = std::chrono::steady_clock::now();
-    ThermalScene scene = build_thermal_scene(c, body, effects);
-    const auto solver =
-        scene.make_solver(std::vector<double>(body.elements.size(), scene.initial), 0.0);
-    thermal::TemperatureSolver& cvode = *solver;
-    core::FieldRegistry fields;
-    fields.publish({"temperature",
-                    "K",
-                    core::FieldLocation::Element,
-                    1,
-                    [&] { return std::span<const double>(cvode.temperatures()); },
-                    {}});
-    stage_s["thermal_setup"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
-    std::optional<viz::VtkSeries> vtk;
-    if (c.boolean("output.vtk")) vtk.emplace(out / "vtk");
-    std::optional<viz::ResultsFile> results;
-    if (c.boolean("output.results_h5")) results.emplace(out / "results.h5", body);
-    core::SeriesTable series({{"time", "s", "time_s"},
-                              {"peak_temperature", "K", "peak_temperature_C", 1.0, -kZeroCelsius},
-                              {"isotherm_200C_height", "m", "isotherm_200C_height_um", 1e6},
-                              {"energy_in", "J", "energy_in_J"},
-                              {"enthalpy", "J", "enthalpy_J"},
-                              {"cvode_steps", "-", "cvode_steps"}});
-    std::ofstream csv(out / "series.csv");
-    csv.precision(10);
-    series.write_csv_header(csv);
-    double energy_in = 0.0, peak = scene.initial;
-    double last_power = scene.network->boundary_power(cvode.temperatures().data());
-    long row_index = 0;
-    auto row = [&](double t) {
-        const auto& temp = cvode.temperatures();
-        const double now_peak = *std::max_element(temp.begin(), temp.end());
-        peak = std::max(peak, now_peak);
-        series.add_row({t, now_peak, isotherm_height(body, temp, 200.0 + kZeroCelsius), energy_in,
-                        scene.network->enthalpy(temp.data(), scene.initial),
-                        static_cast<double>(cvode.stats().steps)});
-        series.write_csv_row(csv, series.rows() - 1);
-        csv.flush();
-        if (vtk) vtk->write(t, body, fields);
-        if (results) results->write_step(row_index, t, t - cvode.time(), fields);
-        ++row_index;
-    };
-    row(0.0);
-    const double t_end = c.real("run.t_end");
-    const double dt_out = c.real("run.output_interval");
-    core::Progress progress("thermal", quiet);
-    const auto t_solve = std::chrono::steady_clock::now();
-    int stopped = 0;
-    for (int k = 1; k * dt_out < t_end + 0.5 * dt_out && !stopped; ++k) {
-        const double t = std::min(k * dt_out, t_end);
-        const double t_prev = cvode.time();
-        cvode.advance(t);
-        const double power = scene.network->boundary_power(cvode.temperatures().data());
-        energy_in += 0.5 * (power + last_power) * (t - t_prev);
-        last_power = power;
-        row(t);
-        progress.update(t / t_end, "t = " + std::to_string(t * 1e3) + " ms, " +
-                                       std::to_string(cvode.stats().steps) + " thermal steps");
-        stopped = core::stop_requested();
-    }
-    progress.done();
-    if (results) results->write_series(series);
-    stage_s["thermal_solve"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_solve).count();
-    const auto st = cvode.stats();
-    nlohmann::json m;
-    m["steps"] = st.steps;
-    m["peak_temperature_C"] = peak - kZeroCelsius;
-    m["isotherm_200C_height_um"] =
-        1e6 * isotherm_height(body, cvode.temperatures(), 200.0 + kZeroCelsius);
-    m["heated_elements"] = scene.heated.size();
-    m["heated_area_m2"] = scene.heated_area;
-    m["energy_in_J"] = energy_in;
-    m["enthalpy_J"] = scene.network->enthalpy(cvode.temperatures().data(), scene.initial);
-    m["thermal_solver"] = scene.solver_name();
-    m[scene.solver_name()] = to_json(st);
-    // What an explicit scheme would need: its stability limit at the start.
-    const std::vector<double> t0(body.elements.size(), scene.initial);
-    m["explicit_limit_s"] = scene.network->explicit_limit(t0.data());
-    if (stopped) m["stopped_by_signal"] = stopped;
-    return m;
-}
-
-} // namespace
 
 RunResult run_case(const RunOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -242,7 +153,6 @@ RunResult run_case(const RunOptions& options) {
     s["t_end_s"] = t_end;
     s["keys"] = c.given();
 
-    const bool mechanical = std::any_of(prep.effects.begin(), prep.effects.end(), is_mechanical);
     try {
         if (prep.effects.empty()) {
             const core::FieldRegistry none;
@@ -250,17 +160,18 @@ RunResult run_case(const RunOptions& options) {
             if (c.boolean("output.results_h5"))
                 viz::ResultsFile(prep.out / "results.h5", body).write_step(0, 0.0, 0.0, none);
             measures["steps"] = 0;
-        } else if (mechanical) {
-            WearSceneIo io;
+        } else {
+            const std::unique_ptr<Scene> scene = build_scene(c, body, prep.effects);
+            SceneIo io;
             io.out = prep.out;
             io.vtk = c.boolean("output.vtk");
             io.results_h5 = c.boolean("output.results_h5");
             io.quiet = options.quiet;
             io.restart = options.restart;
-            measures = run_wear_scene(c, body, prep.effects, io);
-            stage_s["mechanics"] = measures["mechanics_wall_s"];
-        } else {
-            measures = run_thermal_scene(c, body, prep.effects, prep.out, options.quiet, stage_s);
+            measures = run_scene(*scene, io);
+            stage_s["setup"] = scene->setup_s;
+            if (scene->mech) stage_s["mechanics"] = measures["mechanics_wall_s"];
+            if (scene->heat) stage_s["thermal_solve"] = scene->heat->wall_s();
         }
     } catch (const NumericalError& e) {
         // What was written stays; the summary says why the run stopped.

@@ -1,9 +1,11 @@
 add_library(abrade_mechanics
   cohesive_beams.cpp
   element_state.cpp
+  energy_watch.cpp
+  escape_guard.cpp
   integrator.cpp
   wear_contacts.cpp
-  tensile_test.cpp
+  tensile_calibration.cpp
   time_step.cpp
 )
 target_link_libraries(abrade_mechanics PUBLIC abrade_core)

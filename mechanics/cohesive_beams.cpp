@@ -443,6 +443,24 @@ void CohesiveBeams::restore_failure(std::vector<unsigned char> broken,
         if (broken_[k]) clear(k);
 }
 
+void CohesiveBeams::save(core::StateWriter& out) const {
+    out.flags("broken", broken_);
+    out.reals("break_time", break_time_);
+    out.reals("youngs_modulus", e_);
+    out.reals("strength", strength_);
+}
+
+void CohesiveBeams::restore(const core::StateReader& in) {
+    const std::vector<double> e = in.reals("youngs_modulus"), sf = in.reals("strength");
+    if (e.size() != e_.size() || sf.size() != strength_.size())
+        throw std::runtime_error("restart: the checkpoint's beams do not match this scene");
+    restore_failure(in.flags("broken"), in.reals("break_time"));
+    for (Index b = 0; b < size(); ++b) {
+        set_youngs_modulus(b, e[b]);
+        set_strength(b, sf[b]);
+    }
+}
+
 std::size_t CohesiveBeams::memory_bytes() const {
     std::size_t n = capacity_bytes(hot_) + capacity_bytes(load_) + capacity_bytes(i_) +
                     capacity_bytes(j_) + capacity_bytes(rb_) + capacity_bytes(e_) +

@@ -19,6 +19,7 @@
 #include "core/beam_store.hpp"
 #include "core/element_store.hpp"
 #include "core/incidence.hpp"
+#include "core/state_io.hpp"
 #include "core/thread_shares.hpp"
 #include "mechanics/element_state.hpp"
 
@@ -32,7 +33,7 @@ struct BeamSection {
     double poisson = 0.3;
 };
 
-class CohesiveBeams {
+class CohesiveBeams final : public core::StateOwner {
   public:
     CohesiveBeams(const core::BeamStore& beams, const core::ElementStore& elements,
                   const BeamSection& section);
@@ -64,6 +65,10 @@ class CohesiveBeams {
     void set_strength(Index k, double s);
     /// For a restart: the failure state as a checkpoint holds it.
     void restore_failure(std::vector<unsigned char> broken, std::vector<double> break_time);
+    /// Checkpoint: failure state, and the E_mu and strength the temperatures gave.
+    std::string state_group() const override { return "beams"; }
+    void save(core::StateWriter& out) const override;
+    void restore(const core::StateReader& in) override;
 
     const std::vector<double>& youngs_modulus() const { return e_; }
     const std::vector<double>& strength() const { return strength_; }

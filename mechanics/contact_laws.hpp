@@ -1,27 +1,36 @@
 #pragma once
-// Contact laws of the wear scene (MODEL.md section 3).
+// Contact laws of the wear scene (MODEL.md section 3), each a small unit the
+// contact kernel applies when the scene has it (the effect registry chooses them).
 //
-// Normal: linear spring kappa on the overlap with a dashpot from the coefficient of
-// restitution e: c = 2 zeta sqrt(kappa m), zeta = -ln e / sqrt(pi^2 + ln^2 e)
-// (m the element's mass against the plane, the reduced mass between elements).
-// The normal force never pulls (adhesion is separate).
+// Normal (every law): linear spring kappa on the overlap with a dashpot from the
+// coefficient of restitution e: c = 2 zeta sqrt(kappa m), zeta = -ln e /
+// sqrt(pi^2 + ln^2 e) (m the element's mass against the plane, the reduced mass
+// between elements). The normal force never pulls (adhesion is separate).
 //
-// Tangential Friction (the paper's law): an element touching the workpiece gets
-// F_t = mu F_n along the workpiece's sliding direction; mu is mu_mu, or
-// mu_third when the element belongs to the third body.
+// Tangential Friction (the paper's law, effect friction): an element touching the
+// workpiece gets F_t = mu F_n along the workpiece's sliding direction; mu is mu_mu,
+// or mu_third when the element belongs to the third body.
 //
-// Adhesion (the paper gives gamma without a formula; this is ours): a pair in
-// which a third-body element takes part attracts with a constant force
-// F_a = gamma kappa R_eff while its gap is below range * R_eff (overlap
+// Pair contact (effect pair_contact): the normal law between elements no intact
+// beam joins, with a low kinetic friction mu_third against their relative sliding
+// when a third-body element takes part.
+//
+// Adhesion (effect adhesion; the paper gives gamma without a formula, this is
+// ours): a pair in which a third-body element takes part attracts with a constant
+// force F_a = gamma kappa R_eff while its gap is below range * R_eff (overlap
 // included), R_eff = R_i R_j / (R_i + R_j) (R_i against the plane). At rest a pair
 // sits at an overlap F_a / kappa = gamma R_eff; pulled with more than F_a it lets
 // go once the gap passes the range.
 #include "mechanics/element_state.hpp"
+#include "mechanics/workpiece.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace abrade::mechanics {
 
+/// Every parameter of the laws, with the paper's values (the case keys contact.*).
 struct ContactParams {
     double stiffness = 1e6;       ///< kappa, N/m
     double restitution = 0.8;     ///< COR
@@ -30,11 +39,66 @@ struct ContactParams {
     double adhesion = 1e-3;       ///< gamma, third body with grain and third body
     double adhesion_plane = 1e-4; ///< gamma, third body with workpiece
     double adhesion_range = 0.05; ///< cutoff gap / R_eff
-    Vec3 sliding_direction = Vec3(1, 0, 0);
+};
 
-    double damping_ratio() const {
-        const double l = std::log(restitution);
-        return -l / std::sqrt(kPi * kPi + l * l);
+struct NormalSpringDashpot {
+    double stiffness = 1e6; ///< kappa, N/m
+    double zeta = 0.0;      ///< damping ratio
+    explicit NormalSpringDashpot(const ContactParams& p = {}) : stiffness(p.stiffness) {
+        const double l = std::log(p.restitution);
+        zeta = -l / std::sqrt(kPi * kPi + l * l);
+    }
+    /// Force for a gap < 0 (overlap -gap) closing at `closing` (> 0 separating).
+    double force(double gap, double mass, double closing) const {
+        return std::max(0.0, -stiffness * gap - 2.0 * zeta * std::sqrt(stiffness * mass) * closing);
+    }
+};
+
+struct TangentialFriction {
+    double mu = 0.7, mu_third = 0.05;
+    Vec3 direction = Vec3(1, 0, 0); ///< the workpiece's sliding direction
+    TangentialFriction(const ContactParams& p, const Workpiece& w)
+        : mu(p.friction), mu_third(p.friction_third), direction(w.sliding_direction) {}
+    Vec3 force(double fn, bool third) const { return (third ? mu_third : mu) * fn * direction; }
+};
+
+struct PairContact {
+    double mu_third = 0.05; ///< kinetic friction where a third-body element takes part
+    explicit PairContact(const ContactParams& p = {}) : mu_third(p.friction_third) {}
+    /// Friction on i from the relative tangential velocity vt (j against i).
+    /// (vt_norm > 0).
+    Vec3 friction(double fn, const Vec3& vt, double vt_norm) const {
+        return mu_third * fn * vt / std::max(vt_norm, 1e-6);
+    }
+};
+
+struct Adhesion {
+    double gamma = 1e-3, gamma_plane = 1e-4, range = 0.05;
+    explicit Adhesion(const ContactParams& p = {})
+        : gamma(p.adhesion), gamma_plane(p.adhesion_plane), range(p.adhesion_range) {}
+};
+
+/// Elements against the workpiece plane z = 0 (effect plane_contact).
+struct PlaneContact {
+    Workpiece workpiece;
+};
+
+/// The laws a scene applies: the normal law always, the others when present.
+struct ContactLaws {
+    NormalSpringDashpot normal;
+    std::optional<PlaneContact> plane;
+    std::optional<TangentialFriction> friction;
+    std::optional<PairContact> pairs;
+    std::optional<Adhesion> adhesion;
+    explicit ContactLaws(const ContactParams& p = {}) : normal(p) {}
+    /// Every law with these parameters, the workpiece sliding along +x.
+    static ContactLaws all(const ContactParams& p = {}, const Workpiece& w = {}) {
+        ContactLaws l(p);
+        l.plane = PlaneContact{w};
+        l.friction = TangentialFriction(p, w);
+        l.pairs = PairContact(p);
+        l.adhesion = Adhesion(p);
+        return l;
     }
 };
 

@@ -2,6 +2,7 @@
 // Mechanical state of the elements, structure of arrays. Owned by mechanics, so a
 // scene without mechanics allocates none of it.
 #include "core/element_store.hpp"
+#include "core/state_io.hpp"
 #include "core/types.hpp"
 
 #include <Eigen/Geometry>
@@ -35,6 +36,11 @@ struct ElementState {
     Vec3 angular_momentum() const;
     /// Bytes held by the arrays (capacities), for the memory figures.
     std::size_t memory_bytes() const;
+    /// Checkpoint: what the integrator's next step reads (positions, velocities,
+    /// orientations, angular velocities, the last step's forces, which Verlet's
+    /// first half-kick uses, and the held degrees of freedom).
+    void save(core::StateWriter& out) const;
+    void restore(const core::StateReader& in);
 };
 
 } // namespace abrade::mechanics

@@ -7,10 +7,9 @@
 
 namespace abrade::mechanics {
 
-WearContacts::WearContacts(std::vector<double> radius, const ContactParams& params, bool plane,
-                           bool friction, bool pairs, bool adhesion)
-    : radius_(std::move(radius)), p_(params), plane_(plane), friction_(friction), pairs_(pairs),
-      adhesion_(adhesion), zeta_(params.damping_ratio()), plane_fn_(radius_.size(), 0.0) {
+WearContacts::WearContacts(std::vector<double> radius, ContactLaws laws)
+    : radius_(std::move(radius)), laws_(std::move(laws)), pairs_(laws_.pairs.has_value()),
+      plane_fn_(radius_.size(), 0.0) {
     const double mean =
         std::accumulate(radius_.begin(), radius_.end(), 0.0) / static_cast<double>(radius_.size());
     skin_ = 0.3 * mean;
@@ -71,29 +70,38 @@ void WearContacts::restore_list(std::vector<Vec3> x_at_build, long rebuilds,
     if (pairs_ && x_at_build_.size() == radius_.size()) rebuild(x_at_build_, beams);
 }
 
+void WearContacts::save(core::StateWriter& out) const {
+    out.vectors("position_at_rebuild", x_at_build_);
+    out.count("rebuilds", rebuilds_);
+}
+
+void WearContacts::restore(const core::StateReader& in) {
+    restore_list(in.vectors("position_at_rebuild"), in.count("rebuilds"), restore_beams_);
+}
+
 // Inlined into the force loop: a call per element cost 30 % of the kernel.
 [[gnu::always_inline]] inline Vec3 WearContacts::force_on(const ElementState& s, Index i,
                                                           const std::vector<unsigned char>& third,
                                                           const CohesiveBeams* beams) {
-    const double zeta = zeta_, k = p_.stiffness;
+    const NormalSpringDashpot& normal = laws_.normal;
+    const Adhesion* adhesion = laws_.adhesion ? &*laws_.adhesion : nullptr;
+    const double k = normal.stiffness;
     Vec3 f = Vec3::Zero();
     const double ri = radius_[i];
     plane_fn_[i] = 0.0;
-    if (plane_) {
+    if (laws_.plane) {
         const double gap = s.x[i].z() - ri;
-        double fn = 0.0;
-        if (gap < 0) {
-            const double c = 2.0 * zeta * std::sqrt(k * s.mass[i]);
-            fn = std::max(0.0, -k * gap - c * s.v[i].z());
-        }
-        if (adhesion_ && third[i] && gap < p_.adhesion_range * ri)
-            f.z() -= p_.adhesion_plane * k * ri;
+        const double fn = gap < 0 ? normal.force(gap, s.mass[i], s.v[i].z()) : 0.0;
+        if (adhesion && third[i] && gap < adhesion->range * ri)
+            f.z() -= adhesion->gamma_plane * k * ri;
         f.z() += fn;
         plane_fn_[i] = fn;
-        if (friction_ && fn > 0)
-            f += (third[i] ? p_.friction_third : p_.friction) * fn * p_.sliding_direction;
+        if (laws_.friction && fn > 0) f += laws_.friction->force(fn, third[i]);
     }
     if (pairs_) {
+        const PairContact& pair = *laws_.pairs;
+        // Adhesion reaches range * R_eff past touching; without it nothing does.
+        const double range = adhesion ? adhesion->range : 0.0;
         for (Index p = list_.offset[i]; p < list_.offset[i + 1]; ++p) {
             const Index j = list_.index[p];
             // Most listed pairs are joined by an intact beam: skip them first.
@@ -103,24 +111,24 @@ void WearContacts::restore_list(std::vector<Vec3> x_at_build, long rebuilds,
             const Vec3 d = s.x[j] - s.x[i];
             const double dist = d.norm();
             const double r_eff = ri * rj / (ri + rj);
-            if (dist - (ri + rj) >= p_.adhesion_range * r_eff) continue;
+            if (dist - (ri + rj) >= range * r_eff) continue;
             const double gap = dist - reach;
-            const bool sticky = adhesion_ && (third[i] || third[j]);
-            if (gap >= 0 && !(sticky && gap < p_.adhesion_range * r_eff)) continue;
+            const bool sticky = adhesion && (third[i] || third[j]);
+            if (gap >= 0 && !(sticky && gap < range * r_eff)) continue;
             const Vec3 nij = d / dist; // from i to j
             if (gap < 0) {
                 const double m = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
                 const double vn = (s.v[j] - s.v[i]).dot(nij); // > 0 separating
-                const double fn = std::max(0.0, -k * gap - 2.0 * zeta * std::sqrt(k * m) * vn);
+                const double fn = normal.force(gap, m, vn);
                 f -= fn * nij;
                 // Low friction between elements where a third-body element takes part.
                 if (third[i] || third[j]) {
                     const Vec3 vt = (s.v[j] - s.v[i]) - vn * nij;
                     const double vt_norm = vt.norm();
-                    if (vt_norm > 0) f += p_.friction_third * fn * vt / std::max(vt_norm, 1e-6);
+                    if (vt_norm > 0) f += pair.friction(fn, vt, vt_norm);
                 }
             }
-            if (sticky && gap < p_.adhesion_range * r_eff) f += p_.adhesion * k * r_eff * nij;
+            if (sticky && gap < range * r_eff) f += adhesion->gamma * k * r_eff * nij;
         }
     }
     return f;
@@ -191,9 +199,9 @@ void WearContacts::set_thread_shares(const std::vector<double>& shares) {
 }
 
 double WearContacts::elastic_energy(const ElementState& s, const CohesiveBeams* beams) {
-    const double k = p_.stiffness;
+    const double k = laws_.normal.stiffness;
     double e = 0.0;
-    if (plane_)
+    if (laws_.plane)
         for (Index i = 0; i < s.size(); ++i) {
             const double overlap = radius_[i] - s.x[i].z();
             if (overlap > 0) e += 0.5 * k * overlap * overlap;

@@ -6,6 +6,7 @@
 // does not depend on the thread count).
 #include "core/incidence.hpp"
 #include "core/neighbour_grid.hpp"
+#include "core/state_io.hpp"
 #include "core/thread_shares.hpp"
 #include "mechanics/cohesive_beams.hpp"
 #include "mechanics/contact_laws.hpp"
@@ -14,10 +15,9 @@
 
 namespace abrade::mechanics {
 
-class WearContacts {
+class WearContacts final : public core::StateOwner {
   public:
-    WearContacts(std::vector<double> radius, const ContactParams& params, bool plane, bool friction,
-                 bool pairs, bool adhesion);
+    WearContacts(std::vector<double> radius, ContactLaws laws);
     /// Adds contact forces into s.f (and torques, none for these central laws).
     /// third: 1 for third-body elements. beams: to skip bonded pairs (may be null).
     void add_forces(ElementState& s, const std::vector<unsigned char>& third,
@@ -32,6 +32,7 @@ class WearContacts {
         double overlap, r_eff;
     };
     std::vector<Touch> touching_pairs(const ElementState& s, const CohesiveBeams* beams) const;
+    const ContactLaws& laws() const { return laws_; }
     /// Elastic energy in the contacts now (1/2 k overlap^2 over overlapping pairs not
     /// bonded by an intact beam, and against the plane): a packing's small overlaps
     /// hold some, which the energy watch counts as available.
@@ -45,6 +46,12 @@ class WearContacts {
     /// Positions at the last list rebuild; a restart rebuilds the same list from them.
     const std::vector<Vec3>& positions_at_rebuild() const { return x_at_build_; }
     void restore_list(std::vector<Vec3> x_at_build, long rebuilds, const CohesiveBeams* beams);
+    /// Checkpoint: the list's reference positions and the rebuild count. restore()
+    /// rebuilds the list against the beams set by set_restore_beams (restored first).
+    std::string state_group() const override { return "contacts"; }
+    void save(core::StateWriter& out) const override;
+    void restore(const core::StateReader& in) override;
+    void set_restore_beams(const CohesiveBeams* beams) { restore_beams_ = beams; }
 
   private:
     /// The beam joining i and j (intact or broken), or -1.
@@ -66,9 +73,8 @@ class WearContacts {
                   const CohesiveBeams* beams);
 
     std::vector<double> radius_;
-    ContactParams p_;
-    bool plane_, friction_, pairs_, adhesion_;
-    double zeta_; ///< damping ratio from the restitution
+    ContactLaws laws_;
+    bool pairs_; ///< laws_.pairs, read on every call
     std::vector<double> plane_fn_;
     core::NeighbourList list_;
     /// Per list entry, the beam joining the pair or -1: found once per rebuild, so
@@ -80,6 +86,7 @@ class WearContacts {
     core::ThreadShares shares_;      ///< the force loop's split of the elements over threads
     std::vector<double> worst_;      ///< per share: largest squared move since the list was built
     std::vector<double> check_time_; ///< per share: seconds of that check in this call
+    const CohesiveBeams* restore_beams_ = nullptr;
 };
 
 } // namespace abrade::mechanics

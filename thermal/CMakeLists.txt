@@ -1,7 +1,8 @@
 add_library(abrade_thermal
-  conduction_test.cpp
+  conduction_calibration.cpp
   cvode_solver.cpp
   explicit_solver.cpp
+  imposed_flux.cpp
   property_table.cpp
   thermal_network.cpp
 )

@@ -182,10 +182,10 @@ void CvodeSolver::reinit() {
     impl_->check(CVodeReInit(impl_->mem.get(), time_, impl_->y.get()), "reinit");
 }
 
-CvodeStats CvodeSolver::stats() const {
+SolverStats CvodeSolver::stats() const {
     if (counted_) return before_reinit_;
     void* mem = impl_->mem.get();
-    CvodeStats s;
+    SolverStats s;
     CVodeGetNumSteps(mem, &s.steps);
     CVodeGetNumRhsEvals(mem, &s.rhs_evals);
     CVodeGetNumLinIters(mem, &s.linear_iterations);
@@ -197,21 +197,8 @@ CvodeStats CvodeSolver::stats() const {
     return s;
 }
 
-void CvodeSolver::add_prior_stats(const CvodeStats& p) {
+void CvodeSolver::add_prior_stats(const SolverStats& p) {
     before_reinit_ += p;
-}
-
-long explicit_euler(const ThermalNetwork& network, std::vector<double>& temperature, double t0,
-                    double t1, double dt) {
-    std::vector<double> rate(temperature.size());
-    long steps = 0;
-    for (double t = t0; t < t1 - 1e-15 * t1; t += dt, ++steps) {
-        const double h = std::min(dt, t1 - t);
-        network.rhs(temperature.data(), rate.data());
-        for (size_t i = 0; i < temperature.size(); ++i)
-            temperature[i] += h * rate[i];
-    }
-    return steps;
 }
 
 } // namespace abrade::thermal

@@ -39,23 +39,19 @@ class CvodeSolver final : public TemperatureSolver {
     const std::vector<double>& temperatures() const override { return t_; }
     double time() const override { return time_; }
     /// Statistics summed over every restart.
-    CvodeStats stats() const override;
+    SolverStats stats() const override;
     /// A run restarted from a checkpoint counts the work done before it.
-    void add_prior_stats(const CvodeStats& prior) override;
+    void add_prior_stats(const SolverStats& prior) override;
 
   private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
-    CvodeStats before_reinit_; ///< CVodeReInit zeroes CVODE's counters; keep the sum
+    SolverStats before_reinit_; ///< CVodeReInit zeroes CVODE's counters; keep the sum
     /// After a reinit and before the next CVode call, the linear solver's counters
     /// still hold the last interval (CVODE zeroes them on that call): counted already.
     bool counted_ = false;
     std::vector<double> t_;
     double time_;
 };
-
-/// Forward Euler at a fixed step (for the comparison benchmark); returns steps taken.
-long explicit_euler(const ThermalNetwork& network, std::vector<double>& temperature, double t0,
-                    double t1, double dt);
 
 } // namespace abrade::thermal

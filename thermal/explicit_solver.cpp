@@ -35,4 +35,17 @@ void ExplicitSolver::advance(double t_out) {
     time_ = t_out;
 }
 
+long explicit_euler(const ThermalNetwork& network, std::vector<double>& temperature, double t0,
+                    double t1, double dt) {
+    std::vector<double> rate(temperature.size());
+    long steps = 0;
+    for (double t = t0; t < t1 - 1e-15 * t1; t += dt, ++steps) {
+        const double h = std::min(dt, t1 - t);
+        network.rhs(temperature.data(), rate.data());
+        for (size_t i = 0; i < temperature.size(); ++i)
+            temperature[i] += h * rate[i];
+    }
+    return steps;
+}
+
 } // namespace abrade::thermal

@@ -17,14 +17,18 @@ class ExplicitSolver final : public TemperatureSolver {
     void reinit() override {}
     const std::vector<double>& temperatures() const override { return t_; }
     double time() const override { return time_; }
-    CvodeStats stats() const override { return stats_; }
-    void add_prior_stats(const CvodeStats& prior) override { stats_ += prior; }
+    SolverStats stats() const override { return stats_; }
+    void add_prior_stats(const SolverStats& prior) override { stats_ += prior; }
 
   private:
     const ThermalNetwork& net_;
     std::vector<double> t_, rate_;
     double time_, safety_;
-    CvodeStats stats_;
+    SolverStats stats_;
 };
+
+/// Forward Euler at a fixed step (for the comparison benchmark); returns steps taken.
+long explicit_euler(const ThermalNetwork& network, std::vector<double>& temperature, double t0,
+                    double t1, double dt);
 
 } // namespace abrade::thermal

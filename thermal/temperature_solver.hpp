@@ -8,10 +8,10 @@
 
 namespace abrade::thermal {
 
-struct CvodeStats {
+struct SolverStats {
     long steps = 0, rhs_evals = 0, linear_iterations = 0, preconditioner_setups = 0,
          error_test_failures = 0, nonlinear_failures = 0, jtimes_evals = 0;
-    CvodeStats& operator+=(const CvodeStats& o) {
+    SolverStats& operator+=(const SolverStats& o) {
         steps += o.steps;
         rhs_evals += o.rhs_evals;
         linear_iterations += o.linear_iterations;
@@ -33,9 +33,9 @@ class TemperatureSolver {
     virtual const std::vector<double>& temperatures() const = 0;
     virtual double time() const = 0;
     /// Steps and right-hand-side evaluations (and, for CVODE, its other counters).
-    virtual CvodeStats stats() const = 0;
+    virtual SolverStats stats() const = 0;
     /// A run restarted from a checkpoint counts the work done before it.
-    virtual void add_prior_stats(const CvodeStats& prior) = 0;
+    virtual void add_prior_stats(const SolverStats& prior) = 0;
 };
 
 } // namespace abrade::thermal

@@ -25,15 +25,11 @@ ThermalNetwork::ThermalNetwork(const core::Body& body, Material material,
     fixed_.assign(static_cast<size_t>(n), 0);
 }
 
-void ThermalNetwork::set_flux(double q, std::vector<double> area) {
-    q_ = q;
-    flux_area_ = std::move(area);
-}
-
-void ThermalNetwork::set_convection(double h, double ambient, std::vector<double> area) {
-    h_ = h;
-    ambient_ = ambient;
-    convection_area_ = std::move(area);
+void ThermalNetwork::add_source(HeatSource source) {
+    const auto at = std::upper_bound(
+        sources_.begin(), sources_.end(), source,
+        [](const HeatSource& a, const HeatSource& b) { return a.index() < b.index(); });
+    sources_.insert(at, std::move(source));
 }
 
 void ThermalNetwork::set_fixed(const std::vector<Index>& elements) {
@@ -90,13 +86,12 @@ void ThermalNetwork::rhs(const double* t, double* rate) const {
                     q += c_width_[p] * (phi_[c_other_[p]] - phi_[e]);
                     ++conducting;
                 }
-            // Heat enters only elements that can pass it on: a torn-off element (or a
-            // rattler) takes no flux, else it would heat without bound.
-            if (conducting > 0) {
-                if (!flux_area_.empty()) q += q_ * flux_area_[e];
-                if (!power_.empty()) q += power_[e];
-            }
-            if (!convection_area_.empty()) q -= h_ * convection_area_[e] * (t[e] - ambient_);
+            for (const HeatSource& h : sources_)
+                std::visit(
+                    [&](const auto& src) {
+                        if (!src.through_conduction || conducting > 0) q += src.rate(e, t[e]);
+                    },
+                    h);
             rate[e] = q / capacity(e, t[e]);
         }
     }
@@ -120,8 +115,7 @@ void ThermalNetwork::jacobian_diagonal(const double* t, double* diag) const {
         if (!c_offset_.empty())
             for (Index p = c_offset_[e]; p < c_offset_[e + 1]; ++p)
                 g += c_width_[p];
-        double d = g * material_.conductivity(t[e]);
-        if (!convection_area_.empty()) d += h_ * convection_area_[e];
+        const double d = g * material_.conductivity(t[e]) + source_slope(e);
         diag[e] = -d / capacity(e, t[e]);
     }
 }
@@ -163,8 +157,7 @@ void ThermalNetwork::jacobian(const double* t, std::vector<Index>& row_start,
             value.push_back(g * material_.conductivity(t[other]) / c);
         }
         if (!fixed_[e]) {
-            double d = g_sum * material_.conductivity(t[e]);
-            if (!convection_area_.empty()) d += h_ * convection_area_[e];
+            const double d = g_sum * material_.conductivity(t[e]) + source_slope(e);
             value[diagonal] = -d / c;
         }
         row_start[static_cast<size_t>(e) + 1] = static_cast<Index>(column.size());
@@ -192,11 +185,13 @@ double ThermalNetwork::boundary_power(const double* t) const {
     double p = 0.0;
     for (Index e = 0; e < size(); ++e) {
         if (fixed_[e]) continue;
-        if (connected(e)) {
-            if (!flux_area_.empty()) p += q_ * flux_area_[e];
-            if (!power_.empty()) p += power_[e];
-        }
-        if (!convection_area_.empty()) p -= h_ * convection_area_[e] * (t[e] - ambient_);
+        const bool conducts = connected(e);
+        for (const HeatSource& h : sources_)
+            std::visit(
+                [&](const auto& src) {
+                    if (!src.through_conduction || conducts) p += src.rate(e, t[e]);
+                },
+                h);
     }
     return p;
 }

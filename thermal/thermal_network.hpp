@@ -2,17 +2,17 @@
 // Heat conduction inside the DEM (MODEL.md section 5). One temperature per
 // element; the energy balance
 //     C_i(T_i) dT_i/dt = sum_j G_ij (T_j - T_i) + Q_i - h a_i (T_i - T_amb)
-// with C_i = rho_M c_p(T_i) V_i from the REAL density and V_i each element's share
-// of the body volume (the body volume spread over the elements in proportion to
-// their own volumes), and G_ij = Kbar_ij A_th / L_ij through each intact beam,
-// A_th = pi (r_th (R_i + R_j) / 2)^2, with Kbar_ij the mean of K over [T_i, T_j]:
-// the heat flow is (A_th / L) (Phi(T_j) - Phi(T_i)), Phi = int K dT (Kirchhoff's
-// transform), exact for a steady link whatever the drop across it. (K at the mean
-// temperature is below that mean for the convex K(T) of alumina: 3 % for a beam
-// spanning 550-950 C, as at the heated contact.)
-// Elements of fixed temperature have dT/dt = 0.
+// (sources and sinks: heat_sources.hpp) with C_i = rho_M c_p(T_i) V_i from the REAL density and V_i
+// each element's share of the body volume (the body volume spread over the elements in proportion
+// to their own volumes), and G_ij = Kbar_ij A_th / L_ij through each intact beam, A_th = pi (r_th
+// (R_i + R_j) / 2)^2, with Kbar_ij the mean of K over [T_i, T_j]: the heat flow is (A_th / L)
+// (Phi(T_j) - Phi(T_i)), Phi = int K dT (Kirchhoff's transform), exact for a steady link whatever
+// the drop across it. (K at the mean temperature is below that mean for the convex K(T) of alumina:
+// 3 % for a beam spanning 550-950 C, as at the heated contact.) Elements of fixed temperature have
+// dT/dt = 0.
 #include "core/body.hpp"
 #include "core/incidence.hpp"
+#include "thermal/heat_sources.hpp"
 #include "thermal/property_table.hpp"
 
 #include <span>
@@ -31,14 +31,27 @@ class ThermalNetwork {
     ThermalNetwork(const core::Body& body, Material material, double thermal_radius_ratio);
 
     Index size() const { return static_cast<Index>(volume_.size()); }
-    /// Imposed heat flux density q over elements with heated areas a_i (Q_i = q a_i).
-    void set_flux(double q, std::vector<double> area);
-    /// Convection h a_i (T_amb - T_i).
-    void set_convection(double h, double ambient, std::vector<double> area);
+    /// Adds a heat source or sink (heat_sources.hpp); sources are summed in the order
+    /// of HeatSource's alternatives, whatever the order they were added in.
+    void add_source(HeatSource source);
+    /// The source of type S, or null when the scene has none.
+    template <class S> S* source() {
+        for (HeatSource& h : sources_)
+            if (auto* s = std::get_if<S>(&h)) return s;
+        return nullptr;
+    }
+    template <class S> const S* source() const {
+        return const_cast<ThermalNetwork*>(this)->source<S>();
+    }
+    /// Shorthands: an imposed flux density q over areas a_i; convection h a_i (T_amb - T_i).
+    void set_flux(double q, std::vector<double> area) {
+        add_source(ImposedFlux{q, std::move(area)});
+    }
+    void set_convection(double h, double ambient, std::vector<double> area) {
+        add_source(Convection{h, ambient, std::move(area)});
+    }
     /// Elements held at their current temperature.
     void set_fixed(const std::vector<Index>& elements);
-    /// Extra heat power per element (W), e.g. friction power; empty for none.
-    void set_power(std::vector<double> power) { power_ = std::move(power); }
     /// Beams that no longer conduct (broken); empty: all conduct.
     void set_broken(std::span<const unsigned char> broken) { broken_ = broken; }
     /// Element pairs in contact that conduct (effect contact_conduction), each with
@@ -66,7 +79,7 @@ class ThermalNetwork {
     double explicit_limit(const double* temperature) const;
     /// Heat stored above the reference temperature: sum V_i rho int_ref^T c_p.
     double enthalpy(const double* temperature, double reference) const;
-    /// Net power entering through flux, extra power and convection (W).
+    /// Net power entering through the sources and sinks (W).
     double boundary_power(const double* temperature) const;
 
     double capacity(Index i, double t) const {
@@ -88,13 +101,20 @@ class ThermalNetwork {
     }
 
   private:
+    /// -d(power)/dT of the sources at element e (W/K).
+    double source_slope(Index e) const {
+        double s = 0.0;
+        for (const HeatSource& h : sources_)
+            s += std::visit([&](const auto& src) { return src.slope(e); }, h);
+        return s;
+    }
+
     Material material_;
     std::vector<Index> i_, j_;
     std::vector<double> geometry_; ///< A_th / L per beam
     std::vector<double> volume_;
     core::Incidence inc_;
-    double q_ = 0.0, h_ = 0.0, ambient_ = 293.15;
-    std::vector<double> flux_area_, convection_area_, power_;
+    std::vector<HeatSource> sources_;
     std::vector<unsigned char> fixed_;
     std::span<const unsigned char> broken_;
     /// Conducting contacts per element (both directions, other end in increasing

@@ -1,6 +1,7 @@
 add_library(abrade_viz
   body_file.cpp
   h5_handle.cpp
+  h5_state.cpp
   results_file.cpp
   vtk_series.cpp
 )

@@ -117,7 +117,7 @@ static void contact_forces(benchmark::State& state, const core::Body& b) {
     omp_set_num_threads(static_cast<int>(state.range(0)));
     ElementState s = ElementState::at_rest(b.elements, 1.62e13);
     CohesiveBeams beams(b.beams, b.elements, BeamSection{});
-    WearContacts contacts(b.elements.radius, ContactParams{}, true, true, true, true);
+    WearContacts contacts(b.elements.radius, ContactLaws::all());
     std::vector<unsigned char> third(static_cast<size_t>(s.size()), 0);
     for (Index i = 0; i < s.size(); i += 7)
         third[i] = 1;

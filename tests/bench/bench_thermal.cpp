@@ -3,6 +3,7 @@
 // measured against a tight CVODE reference (rtol 1e-9): time and error.
 #include "core/packing.hpp"
 #include "thermal/cvode_solver.hpp"
+#include "thermal/explicit_solver.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -69,7 +70,7 @@ static void BM_Cvode(benchmark::State& state) {
     const Scene& s = scene();
     const double rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
     std::vector<double> t;
-    CvodeStats st;
+    SolverStats st;
     for (auto _ : state) {
         CvodeSolver cv(*s.net, std::vector<double>(s.reference.size(), kT0), 0.0,
                        {rtol, rtol, 1000000});

@@ -26,6 +26,22 @@ TEST(Commands, KeysDocumentInTheRepositoryIsCurrent) {
         << "docs/case-keys.md is stale: regenerate it with `abrade keys --markdown`";
 }
 
+TEST(Commands, EffectsDocumentInTheRepositoryIsCurrent) {
+    // docs/effects.md is generated from the effect registry by `abrade effects --markdown`.
+    const auto e = run_abrade("effects --markdown");
+    ASSERT_EQ(e.exit_code, 0);
+    EXPECT_EQ(read_file(source_dir() / "docs/effects.md"), e.output)
+        << "docs/effects.md is stale: regenerate it with `abrade effects --markdown`";
+}
+
+TEST(Commands, EffectsListsEveryEffectWithItsNeeds) {
+    const auto e = run_abrade("effects");
+    ASSERT_EQ(e.exit_code, 0);
+    for (const char* line : {"conduction  (thermal)", "needs plane_contact: friction acts on",
+                             "excludes two_zone: both set the beams' properties"})
+        EXPECT_NE(e.output.find(line), std::string::npos) << line << " in\n" << e.output;
+}
+
 TEST(Commands, CheckGoodCase) {
     const auto r =
         run_abrade("check " + (source_dir() / "cases/paper/half_sphere_body.toml").string());

@@ -2,7 +2,6 @@
 // restarted for N/2 more give identical results bit for bit, in the middle of a
 // coupled run with broken beams and a third body; SIGTERM leaves a readable
 // checkpoint and results; a checkpoint that does not fit the case is refused.
-#include "coupling/wear_checkpoint.hpp"
 #include "tests/cli/small_coupled_case.hpp"
 #include "tests/test_util.hpp"
 #include "viz/h5_handle.hpp"
@@ -12,14 +11,15 @@
 
 #include <chrono>
 #include <csignal>
+#include <map>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
 using namespace abrade::test;
 namespace fs = std::filesystem;
-using abrade::coupling::load_checkpoint;
-using abrade::coupling::WearCheckpoint;
+namespace h5 = abrade::viz::h5;
+using abrade::viz::H5Handle;
 
 namespace {
 
@@ -27,37 +27,48 @@ nlohmann::json summary(const fs::path& dir) {
     return nlohmann::json::parse(read_file(dir / "summary.json"));
 }
 
-// Every array and number of two checkpoints, compared exactly.
-void expect_same_state(const WearCheckpoint& a, const WearCheckpoint& b) {
-    EXPECT_EQ(a.step, b.step);
-    EXPECT_EQ(a.time, b.time);
-    EXPECT_EQ(a.x, b.x);
-    EXPECT_EQ(a.v, b.v);
-    EXPECT_EQ(a.w, b.w);
-    EXPECT_EQ(a.f, b.f);
-    EXPECT_EQ(a.torque, b.torque);
-    ASSERT_EQ(a.q.size(), b.q.size());
-    for (size_t i = 0; i < a.q.size(); ++i)
-        EXPECT_EQ(a.q[i].coeffs(), b.q[i].coeffs()) << "orientation of element " << i;
-    EXPECT_EQ(a.fixed, b.fixed);
-    EXPECT_EQ(a.third, b.third);
-    EXPECT_EQ(a.intact, b.intact);
-    EXPECT_EQ(a.broken, b.broken);
-    EXPECT_EQ(a.break_time, b.break_time);
-    EXPECT_EQ(a.youngs_modulus, b.youngs_modulus);
-    EXPECT_EQ(a.strength, b.strength);
-    EXPECT_EQ(a.x_at_rebuild, b.x_at_rebuild);
-    EXPECT_EQ(a.rebuilds, b.rebuilds);
-    EXPECT_EQ(a.temperature, b.temperature);
-    EXPECT_EQ(a.power, b.power);
-    EXPECT_EQ(a.cvode.steps, b.cvode.steps);
-    EXPECT_EQ(a.cvode.rhs_evals, b.cvode.rhs_evals);
-    EXPECT_EQ(a.cvode.linear_iterations, b.cvode.linear_iterations);
-    EXPECT_EQ(a.wear_volume, b.wear_volume);
-    EXPECT_EQ(a.onset, b.onset);
-    EXPECT_EQ(a.third_count, b.third_count);
-    EXPECT_EQ(a.broken_count, b.broken_count);
-    EXPECT_EQ(a.series.values(), b.series.values());
+// Every number attached to an HDF5 object (its numeric attributes), by name.
+std::map<std::string, double> numeric_attributes(hid_t obj) {
+    std::map<std::string, double> out;
+    const int n = H5Aget_num_attrs(obj);
+    for (int k = 0; k < n; ++k) {
+        const hid_t a = H5Aopen_idx(obj, static_cast<unsigned>(k));
+        char name[256] = {};
+        H5Aget_name(a, sizeof name, name);
+        const hid_t type = H5Aget_type(a);
+        if (H5Tget_class(type) != H5T_STRING) {
+            double v = 0.0;
+            H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+            out[name] = v;
+        }
+        H5Tclose(type);
+        H5Aclose(a);
+    }
+    return out;
+}
+
+// Every group, array and number of two checkpoints, compared exactly (each owner of
+// state writes its own group, so this covers whatever an owner saves).
+void expect_same_state(const fs::path& a_file, const fs::path& b_file) {
+    const H5Handle a = h5::open_file(a_file.string()), b = h5::open_file(b_file.string());
+    EXPECT_EQ(numeric_attributes(a), numeric_attributes(b));
+    const auto groups = h5::children(a);
+    EXPECT_EQ(groups, h5::children(b));
+    EXPECT_GE(groups.size(), 6u)
+        << "elements, beams, contacts, energy, escape, wear, thermal, output";
+    for (const std::string& g : groups) {
+        SCOPED_TRACE(g);
+        const H5Handle ga = h5::open_group(a, g), gb = h5::open_group(b, g);
+        EXPECT_EQ(numeric_attributes(ga), numeric_attributes(gb));
+        const auto sets = h5::children(ga);
+        EXPECT_EQ(sets, h5::children(gb));
+        for (const std::string& d : sets)
+            EXPECT_EQ(h5::read_doubles(ga, d), h5::read_doubles(gb, d)) << g << "/" << d;
+    }
+}
+
+long checkpoint_step(const fs::path& file) {
+    return static_cast<long>(h5::get_attr(h5::open_file(file.string()), "step"));
 }
 
 std::string run(const fs::path& dir, const std::string& args) {
@@ -84,10 +95,9 @@ TEST(Restart, HalfAndHalfIsBitForBitInACoupledRunWithBreakage) {
     run(dir,
         "-o " + (dir / "half").string() + " --restart " + (dir / "half/checkpoint.h5").string());
 
-    const WearCheckpoint full = load_checkpoint(dir / "full/checkpoint.h5");
     for (const char* other : {"rest", "half"}) {
         SCOPED_TRACE(other);
-        expect_same_state(full, load_checkpoint(dir / other / "checkpoint.h5"));
+        expect_same_state(dir / "full/checkpoint.h5", dir / other / "checkpoint.h5");
         EXPECT_EQ(read_file(dir / "full/series.csv"), read_file(dir / other / "series.csv"));
         const auto a = summary(dir / "full"), b = summary(dir / other);
         for (const char* key : {"wear_volume_mm3", "broken_beams", "third_body_count",
@@ -177,10 +187,8 @@ TEST(Restart, SigtermLeavesCheckpointAndResultsThatContinue) {
     const long stopped_at = s["steps"].get<long>();
     EXPECT_LT(stopped_at, 10000);
     EXPECT_EQ(stopped_at % 10, 0) << "stops on a coupling boundary";
-    const WearCheckpoint k = load_checkpoint(out / "checkpoint.h5");
-    EXPECT_EQ(k.step, stopped_at);
+    EXPECT_EQ(checkpoint_step(out / "checkpoint.h5"), stopped_at);
     {
-        namespace h5 = abrade::viz::h5;
         const auto f = h5::open_file((out / "results.h5").string());
         const std::string csv = read_file(out / "series.csv");
         EXPECT_EQ(h5::read_doubles(f, "series/time").size(),

@@ -9,6 +9,13 @@ using namespace abrade;
 using namespace abrade::mechanics;
 
 namespace {
+// Pair contacts with adhesion, nothing against the plane.
+ContactLaws pair_laws() {
+    ContactLaws laws;
+    laws.pairs = PairContact();
+    laws.adhesion = Adhesion();
+    return laws;
+}
 constexpr double kR = 3e-6, kMass = 1e-3;
 
 // Two third-body elements along x, no beams, element 1 pulled with force `pull`
@@ -25,7 +32,7 @@ double final_gap(double pull, double start_gap, int steps = 40000) {
     s.inertia = {0.4 * kMass * kR * kR, 0.4 * kMass * kR * kR};
     s.fixed = {FixX | FixY | FixZ, 0};
     ContactParams p;
-    WearContacts contacts({kR, kR}, p, false, false, true, true);
+    WearContacts contacts({kR, kR}, pair_laws());
     const std::vector<unsigned char> third{1, 1};
     const double dt = 0.05 * std::sqrt(kMass / p.stiffness);
     const IntegratorSettings settings{dt, 0.3}; // damped: find the static state
@@ -67,7 +74,7 @@ TEST(Adhesion, OnlyWhenAThirdBodyElementTakesPart) {
     s.v.assign(2, Vec3::Zero());
     s.f.assign(2, Vec3::Zero());
     s.mass = {kMass, kMass};
-    WearContacts contacts({kR, kR}, ContactParams{}, false, false, true, true);
+    WearContacts contacts({kR, kR}, pair_laws());
     contacts.add_forces(s, {0, 0}, nullptr);
     EXPECT_EQ(s.f[1], Vec3::Zero());
     contacts.add_forces(s, {0, 1}, nullptr);

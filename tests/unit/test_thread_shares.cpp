@@ -117,7 +117,7 @@ TEST(ThreadShares, ContactForcesDoNotDependOnTheSplit) {
     // No beams: every listed pair is a contact, so the packing's overlaps and the
     // plane give forces on many elements.
     omp_set_num_threads(1);
-    WearContacts one(body.elements.radius, ContactParams{}, true, true, true, true);
+    WearContacts one(body.elements.radius, ContactLaws::all());
     ElementState s1 = s;
     one.add_forces(s1, third, nullptr);
     Index touched = 0;
@@ -128,7 +128,7 @@ TEST(ThreadShares, ContactForcesDoNotDependOnTheSplit) {
     omp_set_num_threads(2);
     for (const std::vector<double>& split :
          {std::vector<double>{0.5, 0.5}, {0.2, 0.8}, {0.95, 0.05}}) {
-        WearContacts two(body.elements.radius, ContactParams{}, true, true, true, true);
+        WearContacts two(body.elements.radius, ContactLaws::all());
         two.set_thread_shares(split);
         ElementState s2 = s;
         two.add_forces(s2, third, nullptr);

@@ -3,7 +3,7 @@
 // lumped cooling by convection.
 #include "conduction_bars.hpp"
 #include "core/packing.hpp"
-#include "thermal/conduction_test.hpp"
+#include "thermal/conduction_calibration.hpp"
 #include "thermal/cvode_solver.hpp"
 
 #include <Eigen/Dense>

@@ -2,7 +2,7 @@
 // section 2): macro E and nu of packed samples of growing size, and calibration
 // to alumina's macro values within 2 %.
 #include "core/packing.hpp"
-#include "mechanics/tensile_test.hpp"
+#include "mechanics/tensile_calibration.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 // solid fraction (conduction_bars.hpp). Too slow for the sanitizer build, which
 // does not build this binary (tests/verification/CMakeLists.txt).
 #include "conduction_bars.hpp"
-#include "thermal/conduction_test.hpp"
+#include "thermal/conduction_calibration.hpp"
 
 #include <gtest/gtest.h>
 

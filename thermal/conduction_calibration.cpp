@@ -1,4 +1,4 @@
-#include "thermal/conduction_test.hpp"
+#include "thermal/conduction_calibration.hpp"
 
 #include "thermal/cvode_solver.hpp"
 

@@ -1,4 +1,4 @@
-#include "mechanics/tensile_test.hpp"
+#include "mechanics/tensile_calibration.hpp"
 
 #include "mechanics/integrator.hpp"
 #include "mechanics/time_step.hpp"

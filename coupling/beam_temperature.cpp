@@ -1,0 +1,41 @@
+#include "coupling/beam_temperature.hpp"
+
+#include <cmath>
+
+namespace abrade::coupling {
+
+namespace {
+std::vector<double> kelvin(const std::vector<double>& celsius) {
+    std::vector<double> out;
+    for (const double x : celsius)
+        out.push_back(x + kZeroCelsius);
+    return out;
+}
+} // namespace
+
+void BeamTemperature::set_stiffness_table(const core::CaseFile& c) {
+    const std::vector<double> t = kelvin(c.reals("material.temperatures"));
+    e_macro_.emplace(t, c.reals("material.youngs_modulus"));
+    e_room_ = c.real("micro.youngs_modulus");
+    t_room_ = t.front();
+}
+
+void BeamTemperature::set_strength_table(const core::CaseFile& c) {
+    sigma_.emplace(kelvin(c.reals("micro.failure_stress_temperatures")),
+                   c.reals("micro.failure_stress_values"));
+    constant_ = c.real("micro.failure_constant");
+}
+
+void BeamTemperature::apply(mechanics::CohesiveBeams& beams,
+                            const std::vector<double>& temp) const {
+    for (Index k = 0; k < beams.size(); ++k) {
+        const double tk = 0.5 * (temp[beams.first()[k]] + temp[beams.second()[k]]);
+        if (e_macro_) beams.set_youngs_modulus(k, e_room_ * (*e_macro_)(tk) / (*e_macro_)(t_room_));
+        if (sigma_) {
+            const double sf = (*sigma_)(tk);
+            beams.set_strength(k, std::isfinite(sf) ? constant_ * sf : kInf);
+        }
+    }
+}
+
+} // namespace abrade::coupling

@@ -1,0 +1,410 @@
+#include "coupling/effect_registry.hpp"
+
+#include "coupling/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace abrade::coupling {
+
+namespace {
+
+using namespace mechanics;
+
+// The builders: each adds its effect to the scene's parts (scene.hpp).
+void build_beams(Scene& s) {
+    const auto& c = s.c;
+    s.mech->beams = std::make_unique<CohesiveBeams>(s.body.beams, s.body.elements,
+                                                    BeamSection{c.real("micro.radius_ratio"),
+                                                                c.real("micro.youngs_modulus"),
+                                                                c.real("micro.poisson")});
+}
+
+// Two-zone: a beam is in the bottom zone when both its ends are; it takes the hot
+// E_mu, and only bottom-zone beams break.
+void build_two_zone(Scene& s) {
+    CohesiveBeams& b = *s.mech->beams;
+    std::vector<unsigned char> bottom(static_cast<size_t>(s.body.elements.size()), 0);
+    for (const Index i : s.body.sets.get("bottom_zone"))
+        bottom[i] = 1;
+    s.breakable_beams.assign(static_cast<size_t>(b.size()), 0);
+    for (Index k = 0; k < b.size(); ++k) {
+        if (!bottom[b.first()[k]] || !bottom[b.second()[k]]) continue;
+        b.set_youngs_modulus(k, s.c.real("micro.youngs_modulus_hot"));
+        s.breakable_beams[k] = 1;
+    }
+}
+
+void build_failure(Scene& s) {
+    CohesiveBeams& b = *s.mech->beams;
+    const double strength = s.c.real("micro.failure_constant") * s.c.real("micro.failure_stress");
+    for (Index k = 0; k < b.size(); ++k)
+        if (s.breakable_beams.empty() || s.breakable_beams[k]) b.set_strength(k, strength);
+    s.failure = true;
+}
+
+void build_plane_contact(Scene& s) {
+    s.mech->laws.plane = PlaneContact{s.workpiece};
+}
+void build_friction(Scene& s) {
+    s.mech->laws.friction = TangentialFriction(s.mech->contact, s.workpiece);
+}
+void build_pair_contact(Scene& s) {
+    s.mech->laws.pairs = PairContact(s.mech->contact);
+}
+void build_adhesion(Scene& s) {
+    s.mech->laws.adhesion = Adhesion(s.mech->contact);
+}
+
+// The load on the pressure surface, shared equally; those elements are held in x, y
+// and rotation (the rigid wheel).
+void build_load(Scene& s) {
+    MechanicsStage& m = *s.mech;
+    const auto& ps = s.body.sets.get("pressure_surface");
+    const double r_ps = s.c.real_if("load.pressure_radius").value_or(s.body.shape.top_radius());
+    m.total_load = s.c.real("load.pressure") * kPi * r_ps * r_ps;
+    for (const Index i : ps) {
+        m.load[i] = Vec3(0, 0, -m.total_load / static_cast<double>(ps.size()));
+        m.s.fixed[i] = FixX | FixY | FixRotation;
+    }
+}
+
+void build_conduction(Scene& s) {
+    s.heat.emplace(s.c, s.body);
+}
+void build_flux(Scene& s) {
+    s.heat->add_imposed_flux(s.c, s.body);
+}
+void build_convection(Scene& s) {
+    s.heat->add_convection(s.c, s.body);
+}
+void build_contact_flux(Scene& s) {
+    thermal::ContactFlux f;
+    f.q = s.c.real("thermal.contact_flux");
+    f.radius = s.body.elements.radius;
+    s.heat->add_source(std::move(f));
+}
+void build_friction_heating(Scene& s) {
+    thermal::FrictionHeating f;
+    f.share = (1.0 - s.c.real("thermal.heat_partition")) * s.c.real("thermal.macro_friction") *
+              s.workpiece.speed;
+    s.heat->add_source(std::move(f));
+}
+void build_contact_conduction(Scene& s) {
+    s.heat->contact_conduction = true;
+}
+void build_temperature_stiffness(Scene& s) {
+    s.beam_temperature.set_stiffness_table(s.c);
+}
+void build_temperature_strength(Scene& s) {
+    s.beam_temperature.set_strength_table(s.c);
+}
+
+// The checks: keys an effect reads that can be refused before packing.
+void check_two_zone(const core::CaseFile& c, const core::Shape&) {
+    if (!c.has("sets.zone_height"))
+        c.fail("effects.list", "effect 'two_zone' needs sets.zone_height (the height h_iso)");
+}
+void check_load(const core::CaseFile& c, const core::Shape& shape) {
+    if (!std::isfinite(shape.top_height()))
+        c.fail("effects.list", "effect 'load' needs a body with a flat top (pressure surface)");
+}
+void check_flux(const core::CaseFile& c, const core::Shape&) {
+    if (c.real("thermal.flux") <= 0)
+        c.fail(c.has("thermal.flux") ? "thermal.flux" : "effects.list",
+               "effect 'flux' needs thermal.flux > 0");
+}
+void check_temperature_stiffness(const core::CaseFile& c, const core::Shape&) {
+    if (c.reals("material.youngs_modulus").size() != c.reals("material.temperatures").size())
+        c.fail("material.youngs_modulus", "expected one value per material.temperatures entry");
+}
+void check_temperature_strength(const core::CaseFile& c, const core::Shape&) {
+    const auto t = c.reals("micro.failure_stress_temperatures");
+    const auto v = c.reals("micro.failure_stress_values");
+    if (t.size() != v.size())
+        c.fail("micro.failure_stress_values",
+               "expected one value per micro.failure_stress_temperatures entry");
+    for (size_t k = 1; k < t.size(); ++k)
+        if (!(t[k] > t[k - 1]))
+            c.fail("micro.failure_stress_temperatures", "temperatures must increase");
+}
+
+const char* const kHeatNowhere = "heat has nowhere to go";
+const char* const kTemperatures = "it needs the elements' temperatures";
+
+std::vector<Effect> make_registry() {
+    std::vector<Effect> r;
+    auto add = [&r](Effect e) { r.push_back(std::move(e)); };
+    // Mechanics, in build order: beams before what sets their properties.
+    add({"beams",
+         "cohesive Euler-Bernoulli beams between the packed elements (Andre et al.)",
+         "mechanics",
+         {},
+         {},
+         {"micro.radius_ratio", "micro.youngs_modulus", "micro.poisson"},
+         "broken flags, break times, E_mu and strength per beam",
+         true,
+         build_beams});
+    add({"two_zone",
+         "the paper's zones: bottom-zone beams take the hot E_mu and alone may break",
+         "coupling",
+         {{"beams", "zones set beam properties"}},
+         {},
+         {"sets.zone_height", "micro.youngs_modulus_hot"},
+         "",
+         true,
+         build_two_zone,
+         check_two_zone});
+    add({"failure",
+         "beams break when sigma_vm > C sigma_f_mu; elements left without beams become "
+         "third body",
+         "mechanics",
+         {{"beams", "only beams break"}},
+         {},
+         {"micro.failure_stress", "micro.failure_constant"},
+         "third-body flags, intact beams per element, the wear measures",
+         true,
+         build_failure});
+    add({"plane_contact",
+         "elements against the workpiece plane z = 0 (spring-dashpot)",
+         "mechanics",
+         {},
+         {},
+         {"contact.stiffness", "contact.restitution"},
+         "",
+         true,
+         build_plane_contact});
+    add({"friction",
+         "Tangential Friction: F_t = mu_mu F_n along the workpiece's sliding direction",
+         "mechanics",
+         {{"plane_contact", "friction acts on elements touching the workpiece"}},
+         {},
+         {"contact.friction", "contact.friction_third_body", "workpiece.sliding_direction"},
+         "",
+         true,
+         build_friction});
+    add({"pair_contact",
+         "contacts between elements no intact beam joins (neighbour list)",
+         "mechanics",
+         {},
+         {},
+         {"contact.stiffness", "contact.restitution", "contact.friction_third_body"},
+         "the neighbour list's reference positions",
+         true,
+         build_pair_contact});
+    add({"adhesion",
+         "third body held by adhesion: F_a = gamma kappa R_eff within a range",
+         "mechanics",
+         {{"pair_contact", "adhesion acts between elements in contact"}},
+         {},
+         {"contact.adhesion", "contact.adhesion_workpiece", "contact.adhesion_range"},
+         "",
+         true,
+         build_adhesion});
+    add({"load",
+         "total force p_r pi R_ps^2 on the pressure surface, held in x, y and rotation",
+         "mechanics",
+         {},
+         {},
+         {"load.pressure", "load.pressure_radius"},
+         "",
+         true,
+         build_load,
+         check_load});
+    // Heat: the network before its sources; the imposed flux before convection, which
+    // leaves the heated elements out.
+    add({"conduction",
+         "heat conduction through the beams, integrated by CVODE (or explicitly)",
+         "thermal",
+         {},
+         {},
+         {"material.*", "thermal.radius_ratio", "thermal.initial_temperature", "thermal.fixed_sets",
+          "thermal.solver", "thermal.linear_solver", "thermal.rtol", "thermal.atol",
+          "thermal.max_steps", "coupling.interval"},
+         "temperatures, solver statistics, heat in so far",
+         false,
+         build_conduction});
+    add({"flux",
+         "an imposed flux density over a strip or a patch of a boundary part",
+         "thermal",
+         {{"conduction", kHeatNowhere}},
+         {},
+         {"thermal.flux", "thermal.flux_region", "thermal.flux_half_length", "thermal.flux_radius",
+          "thermal.flux_part"},
+         "",
+         false,
+         build_flux,
+         check_flux});
+    add({"convection",
+         "convection h (T_amb - T) from the convective parts",
+         "thermal",
+         {{"conduction", kHeatNowhere}},
+         {},
+         {"thermal.convection_h", "thermal.ambient_temperature", "thermal.convective_parts"},
+         "",
+         false,
+         build_convection});
+    add({"contact_flux",
+         "a flux density over each element touching the workpiece (pi R^2)",
+         "thermal",
+         {{"plane_contact", "heat enters where elements touch the workpiece"},
+          {"conduction", kHeatNowhere}},
+         {},
+         {"thermal.contact_flux"},
+         "each element's power of the interval",
+         true,
+         build_contact_flux});
+    add({"friction_heating",
+         "friction power (1 - R_w) mu s F_n into each touching element",
+         "thermal",
+         {{"plane_contact", "friction power comes from the contact forces"},
+          {"conduction", kHeatNowhere}},
+         {},
+         {"thermal.heat_partition", "thermal.macro_friction", "workpiece.speed"},
+         "each element's power of the interval",
+         true,
+         build_friction_heating});
+    add({"contact_conduction",
+         "heat through element contacts no intact beam joins, G = 2 K a, a = sqrt(R_eff overlap)",
+         "thermal",
+         {{"pair_contact", "it conducts through the element contacts"},
+          {"conduction", "it is a path of heat conduction"}},
+         {},
+         {},
+         "",
+         true,
+         build_contact_conduction});
+    // Coupling: temperature to beam properties.
+    add({"temperature_stiffness",
+         "E_mu of each beam follows E(T) at its ends' mean temperature",
+         "coupling",
+         {{"beams", "it sets the beams' E_mu"}, {"conduction", kTemperatures}},
+         {{"two_zone", "both set the beams' properties: choose one mode"}},
+         {"material.youngs_modulus", "micro.youngs_modulus"},
+         "",
+         true,
+         build_temperature_stiffness,
+         check_temperature_stiffness});
+    add({"temperature_strength",
+         "each beam's strength follows the sigma_f table (times C)",
+         "coupling",
+         {{"failure", "it sets the beams' strength"}, {"conduction", kTemperatures}},
+         {{"two_zone", "both set the beams' properties: choose one mode"}},
+         {"micro.failure_stress_temperatures", "micro.failure_stress_values",
+          "micro.failure_constant"},
+         "",
+         true,
+         build_temperature_strength,
+         check_temperature_strength});
+    return r;
+}
+
+bool listed(const std::vector<std::string>& effects, const std::string& e) {
+    return std::find(effects.begin(), effects.end(), e) != effects.end();
+}
+
+std::string names_of_all() {
+    std::vector<std::string> names;
+    for (const Effect& e : effect_registry())
+        names.push_back(e.name);
+    std::sort(names.begin(), names.end());
+    std::string list;
+    for (const auto& n : names)
+        list += (list.empty() ? "" : ", ") + n;
+    return list;
+}
+
+std::string joined(const std::vector<EffectLink>& links) {
+    std::string out;
+    for (const auto& l : links)
+        out += (out.empty() ? "" : ", ") + l.effect;
+    return out.empty() ? "-" : out;
+}
+std::string joined(const std::vector<std::string>& v) {
+    std::string out;
+    for (const auto& s : v)
+        out += (out.empty() ? "" : ", ") + s;
+    return out.empty() ? "-" : out;
+}
+
+} // namespace
+
+const std::vector<Effect>& effect_registry() {
+    static const std::vector<Effect> r = make_registry();
+    return r;
+}
+
+const Effect* find_effect(const std::string& name) {
+    for (const Effect& e : effect_registry())
+        if (e.name == name) return &e;
+    return nullptr;
+}
+
+bool any_mechanical(const std::vector<std::string>& effects) {
+    return std::any_of(effects.begin(), effects.end(), [](const std::string& n) {
+        const Effect* e = find_effect(n);
+        return e && e->mechanical;
+    });
+}
+
+std::vector<std::string> checked_effects(const core::CaseFile& c) {
+    std::vector<std::string> effects = c.strings("effects.list");
+    for (const auto& name : effects)
+        if (!find_effect(name))
+            c.fail("effects.list",
+                   "unknown value \"" + name + "\"; expected one of: " + names_of_all());
+    std::sort(effects.begin(), effects.end());
+    if (std::adjacent_find(effects.begin(), effects.end()) != effects.end())
+        c.fail("effects.list", "an effect is listed twice");
+    for (const Effect& e : effect_registry()) {
+        if (!listed(effects, e.name)) continue;
+        for (const EffectLink& n : e.needs)
+            if (!listed(effects, n.effect))
+                c.fail("effects.list",
+                       "effect '" + e.name + "' needs effect '" + n.effect + "' (" + n.why + ")");
+        for (const EffectLink& x : e.excludes)
+            if (listed(effects, x.effect))
+                c.fail("effects.list",
+                       "effect '" + x.effect + "' and effect '" + e.name + "' " + x.why);
+    }
+    return effects;
+}
+
+void check_effect_keys(const core::CaseFile& c, const core::Shape& shape,
+                       const std::vector<std::string>& effects) {
+    if (!effects.empty() && c.real("run.t_end") <= 0)
+        c.fail(c.has("run.t_end") ? "run.t_end" : "effects.list",
+               "a scene with effects needs run.t_end > 0");
+    for (const Effect& e : effect_registry())
+        if (e.check && listed(effects, e.name)) e.check(c, shape);
+}
+
+std::string describe_effects(bool markdown) {
+    std::ostringstream os;
+    if (markdown) {
+        os << "# Effects\n\nGenerated by `abrade effects --markdown`; a test keeps it current. "
+              "A case lists its effects in `effects.list`; nothing else is allocated or "
+              "computed.\n\n"
+           << "| effect | what it does | room | needs | excludes | keys | state it saves |\n"
+           << "|---|---|---|---|---|---|---|\n";
+        for (const Effect& e : effect_registry())
+            os << "| `" << e.name << "` | " << e.doc << " | " << e.room << " | " << joined(e.needs)
+               << " | " << joined(e.excludes) << " | " << joined(e.keys) << " | "
+               << (e.state.empty() ? "-" : e.state) << " |\n";
+        return os.str();
+    }
+    for (const Effect& e : effect_registry()) {
+        os << e.name << "  (" << e.room << (e.mechanical ? ", mechanical step" : "") << ")\n    "
+           << e.doc << "\n";
+        for (const EffectLink& n : e.needs)
+            os << "    needs " << n.effect << ": " << n.why << "\n";
+        for (const EffectLink& x : e.excludes)
+            os << "    excludes " << x.effect << ": " << x.why << "\n";
+        os << "    keys: " << joined(e.keys) << "\n";
+        if (!e.state.empty()) os << "    saves: " << e.state << "\n";
+    }
+    return os.str();
+}
+
+} // namespace abrade::coupling

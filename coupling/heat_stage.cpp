@@ -1,0 +1,281 @@
+#include "coupling/heat_stage.hpp"
+
+#include "thermal/explicit_solver.hpp"
+#include "thermal/imposed_flux.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <stdexcept>
+
+namespace abrade::coupling {
+
+namespace {
+
+thermal::PropertyTable table(const core::CaseFile& c, const std::string& key) {
+    const auto t = c.reals("material.temperatures");
+    const auto v = c.reals(key);
+    if (v.size() != t.size())
+        c.fail(key, "expected " + std::to_string(t.size()) +
+                        " values, one per material.temperatures entry");
+    std::vector<double> kelvin;
+    for (const double x : t)
+        kelvin.push_back(x + kZeroCelsius);
+    try {
+        return thermal::PropertyTable(kelvin, v);
+    } catch (const std::invalid_argument& e) {
+        c.fail("material.temperatures", e.what());
+    }
+}
+
+std::string contact_part(const core::Shape& s) {
+    switch (s.kind) {
+    case core::ShapeKind::Disk:
+        return "rim";
+    case core::ShapeKind::Box:
+    case core::ShapeKind::Cylinder:
+        return "bottom";
+    default:
+        return "sphere";
+    }
+}
+
+std::vector<std::string> curved_parts(const core::Shape& s) {
+    std::vector<std::string> out;
+    for (const auto& p : s.part_names())
+        if (p == "sphere" || p == "rim" || p == "side") out.push_back(p);
+    return out;
+}
+
+void check_part(const core::CaseFile& c, const std::string& key, const core::Shape& shape,
+                const std::string& part) {
+    const auto names = shape.part_names();
+    if (std::find(names.begin(), names.end(), part) != names.end()) return;
+    std::string list;
+    for (const auto& n : names)
+        list += (list.empty() ? "" : ", ") + n;
+    c.fail(key, "shape '" + core::to_string(shape.kind) + "' has no boundary part '" + part +
+                    "'; its parts: " + list);
+}
+
+nlohmann::json to_json(const thermal::SolverStats& st) {
+    return {{"steps", st.steps},
+            {"rhs_evals", st.rhs_evals},
+            {"linear_iterations", st.linear_iterations},
+            {"preconditioner_setups", st.preconditioner_setups},
+            {"error_test_failures", st.error_test_failures},
+            {"nonlinear_failures", st.nonlinear_failures}};
+}
+
+} // namespace
+
+void check_thermal_keys(const core::CaseFile& c, const core::Shape& shape) {
+    (void)table(c, "material.conductivity");
+    (void)table(c, "material.heat_capacity");
+    if (c.has("thermal.flux_part"))
+        check_part(c, "thermal.flux_part", shape, c.string("thermal.flux_part"));
+    for (const auto& p : c.strings("thermal.convective_parts"))
+        check_part(c, "thermal.convective_parts", shape, p);
+}
+
+void check_thermal_sets(const core::CaseFile& c, const core::Body& body) {
+    for (const std::string& name : c.strings("thermal.fixed_sets")) {
+        if (!body.sets.has(name)) {
+            std::string known;
+            for (const auto& n : body.sets.names())
+                known += (known.empty() ? "" : ", ") + n;
+            c.fail("thermal.fixed_sets",
+                   "no set named '" + name + "' (sets of this body: " + known + ")");
+        }
+        if (body.sets.get(name).empty())
+            c.fail("thermal.fixed_sets", "set '" + name + "' is empty");
+    }
+}
+
+double isotherm_height(const core::Body& body, const std::vector<double>& t, double level,
+                       const std::vector<unsigned char>* broken) {
+    double top = 0.0;
+    const auto& x = body.elements.position;
+    for (Index k = 0; k < body.beams.size(); ++k) {
+        if (broken && (*broken)[k]) continue;
+        const Index a = body.beams.i[k], b = body.beams.j[k];
+        const double ta = t[a], tb = t[b];
+        if ((ta >= level) == (tb >= level)) {
+            if (ta >= level) top = std::max(top, std::max(x[a].z(), x[b].z()));
+            continue;
+        }
+        const double w = (level - ta) / (tb - ta);
+        top = std::max(top, x[a].z() + w * (x[b].z() - x[a].z()));
+    }
+    return top;
+}
+
+HeatStage::HeatStage(const core::CaseFile& c, const core::Body& body) {
+    thermal::Material m;
+    m.density = c.real("material.density");
+    m.conductivity = table(c, "material.conductivity");
+    m.heat_capacity = table(c, "material.heat_capacity");
+    network_ = std::make_unique<thermal::ThermalNetwork>(body, m, c.real("thermal.radius_ratio"));
+    initial_ = c.real("thermal.initial_temperature") + kZeroCelsius;
+    peak_ = initial_;
+    cvode_.rtol = c.real("thermal.rtol");
+    cvode_.max_steps = c.integer("thermal.max_steps");
+    cvode_.atol = c.real("thermal.atol");
+    explicit_ = c.string("thermal.solver") == "explicit";
+    cvode_.linear_solver = c.string("thermal.linear_solver") == "klu"
+                               ? thermal::LinearSolver::Klu
+                               : thermal::LinearSolver::Spgmr;
+    if (cvode_.linear_solver == thermal::LinearSolver::Klu && body.elements.size() > 20000)
+        std::cerr << "abrade: warning: thermal.linear_solver = \"klu\" on " << body.elements.size()
+                  << " elements: the direct factors fill in (measured 300x slower than spgmr on "
+                     "the 41,671-element half sphere, docs/speed.md)\n";
+    std::vector<Index> fixed; // the sets exist and are not empty: check_thermal_sets
+    for (const std::string& name : c.strings("thermal.fixed_sets")) {
+        const auto& idx = body.sets.get(name);
+        fixed.insert(fixed.end(), idx.begin(), idx.end());
+    }
+    if (!fixed.empty()) network_->set_fixed(fixed);
+}
+
+void HeatStage::add_imposed_flux(const core::CaseFile& c, const core::Body& body) {
+    thermal::FluxRegion region;
+    region.part = c.string("thermal.flux_part");
+    if (region.part.empty()) region.part = contact_part(body.shape);
+    region.strip = c.string("thermal.flux_region") == "strip";
+    region.half_length = c.real("thermal.flux_half_length");
+    region.radius = c.real("thermal.flux_radius");
+    thermal::HeatedRegion h =
+        thermal::heated_region(body, *network_, region, c.real("thermal.flux"));
+    if (h.elements.empty())
+        c.fail(region.strip ? "thermal.flux_half_length" : "thermal.flux_radius",
+               "no element lies in the heated region");
+    heated_ = std::move(h.elements);
+    heated_area_ = h.area;
+    network_->add_source(std::move(h.source));
+}
+
+void HeatStage::add_convection(const core::CaseFile& c, const core::Body& body) {
+    auto parts = c.strings("thermal.convective_parts");
+    if (parts.empty()) parts = curved_parts(body.shape);
+    network_->set_convection(c.real("thermal.convection_h"),
+                             c.real("thermal.ambient_temperature") + kZeroCelsius,
+                             thermal::exposed_area(body, parts, heated_));
+}
+
+void HeatStage::start(std::span<const unsigned char> broken) {
+    if (!broken.empty()) network_->set_broken(broken);
+    make_solver(std::vector<double>(static_cast<size_t>(network_->size()), initial_), 0.0);
+}
+
+void HeatStage::make_solver(std::vector<double> start, double t0) {
+    if (explicit_)
+        solver_ = std::make_unique<thermal::ExplicitSolver>(*network_, std::move(start), t0);
+    else
+        solver_ = std::make_unique<thermal::CvodeSolver>(*network_, std::move(start), t0, cvode_);
+}
+
+void HeatStage::advance(double t) {
+    const double t_prev = solver_->time();
+    const double* temp = solver_->temperatures().data();
+    const double p0 = network_->boundary_power(temp);
+    solver_->advance(t);
+    const double p1 = network_->boundary_power(temp);
+    energy_in_ += 0.5 * (p0 + p1) * (t - t_prev);
+}
+
+void HeatStage::set_contact_forces(const std::vector<double>& fn) {
+    if (auto* s = network_->source<thermal::ContactFlux>()) s->update(fn);
+    if (auto* s = network_->source<thermal::FrictionHeating>()) s->update(fn);
+}
+
+void HeatStage::set_contacts(const std::vector<thermal::ThermalNetwork::ContactPair>& pairs) {
+    network_->set_contacts(pairs);
+    conducting_max_ = std::max(conducting_max_, network_->contacts());
+}
+
+std::vector<core::SeriesColumn> HeatStage::columns(bool balance) {
+    std::vector<core::SeriesColumn> c{
+        {"peak_temperature", "K", "peak_temperature_C", 1.0, -kZeroCelsius},
+        {"isotherm_200C_height", "m", "isotherm_200C_height_um", 1e6}};
+    if (balance)
+        c.insert(c.end(), {{"energy_in", "J", "energy_in_J"},
+                           {"enthalpy", "J", "enthalpy_J"},
+                           {"cvode_steps", "-", "cvode_steps"}});
+    return c;
+}
+
+void HeatStage::add_row(std::vector<double>& row, const core::Body& body,
+                        const std::vector<unsigned char>* broken, bool balance) {
+    const auto& temp = temperatures();
+    const double now = *std::max_element(temp.begin(), temp.end());
+    peak_ = std::max(peak_, now);
+    row.push_back(now);
+    row.push_back(isotherm_height(body, temp, 200.0 + kZeroCelsius, broken));
+    if (balance)
+        row.insert(row.end(), {energy_in_, network_->enthalpy(temp.data(), initial_),
+                               static_cast<double>(solver_->stats().steps)});
+}
+
+void HeatStage::add_measures(nlohmann::json& m, const core::Body& body,
+                             const std::vector<unsigned char>* broken) const {
+    const auto& temp = temperatures();
+    m["peak_temperature_C"] = peak_ - kZeroCelsius;
+    m["isotherm_200C_height_um"] = 1e6 * isotherm_height(body, temp, 200.0 + kZeroCelsius, broken);
+    m["thermal_wall_s"] = wall_s_;
+    m["thermal_solver"] = solver_name();
+    m[solver_name()] = to_json(solver_->stats());
+    // Energy balance of the heat: what came in against what is stored.
+    const double stored = network_->enthalpy(temp.data(), initial_);
+    m["energy_in_J"] = energy_in_;
+    m["enthalpy_J"] = stored;
+    m["thermal_energy_balance_error"] =
+        energy_in_ != 0.0 ? std::abs(stored - energy_in_) / std::abs(energy_in_) : 0.0;
+    if (contact_conduction) m["conducting_contacts_max"] = conducting_max_;
+    if (!heated_.empty()) {
+        m["heated_elements"] = heated_.size();
+        m["heated_area_m2"] = heated_area_;
+    }
+    // What an explicit scheme would need: its stability limit at the start.
+    const std::vector<double> t0(temp.size(), initial_);
+    m["explicit_limit_s"] = network_->explicit_limit(t0.data());
+}
+
+void HeatStage::save(core::StateWriter& out) const {
+    out.reals("temperature", temperatures());
+    if (const auto* s = network_->source<thermal::ContactFlux>())
+        out.reals("contact_flux_power", s->power);
+    if (const auto* s = network_->source<thermal::FrictionHeating>())
+        out.reals("friction_power", s->power);
+    out.real("time", solver_->time());
+    out.real("energy_in", energy_in_);
+    out.real("peak", peak_);
+    out.count("conducting_contacts_max", conducting_max_);
+    const thermal::SolverStats& s = solver_->stats();
+    out.reals("solver_stats",
+              {static_cast<double>(s.steps), static_cast<double>(s.rhs_evals),
+               static_cast<double>(s.linear_iterations),
+               static_cast<double>(s.preconditioner_setups),
+               static_cast<double>(s.error_test_failures),
+               static_cast<double>(s.nonlinear_failures), static_cast<double>(s.jtimes_evals)});
+}
+
+void HeatStage::restore(const core::StateReader& in) {
+    std::vector<double> t = in.reals("temperature");
+    if (t.size() != static_cast<size_t>(network_->size()))
+        throw std::runtime_error("restart: the checkpoint's temperatures do not match this scene");
+    if (auto* s = network_->source<thermal::ContactFlux>())
+        s->power = in.reals("contact_flux_power");
+    if (auto* s = network_->source<thermal::FrictionHeating>())
+        s->power = in.reals("friction_power");
+    // CVODE restarts its BDF history at every coupling boundary anyway, so a
+    // checkpoint taken there restarts it identically from the temperatures.
+    make_solver(std::move(t), in.real("time"));
+    const std::vector<double> st = in.reals("solver_stats");
+    auto n = [&](size_t i) { return i < st.size() ? static_cast<long>(st[i]) : 0L; };
+    solver_->add_prior_stats({n(0), n(1), n(2), n(3), n(4), n(5), n(6)});
+    energy_in_ = in.real("energy_in");
+    peak_ = in.real("peak");
+    conducting_max_ = static_cast<Index>(in.count("conducting_contacts_max"));
+}
+
+} // namespace abrade::coupling

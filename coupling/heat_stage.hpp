@@ -1,0 +1,88 @@
+#pragma once
+// The thermal part of a scene (MODEL.md section 5): the conduction network with
+// the sources and sinks the effects add, its time integrator (CVODE or explicit),
+// the heat that came in, and the thermal measures (peak temperature, height of the
+// 200 C isotherm).
+#include "core/body.hpp"
+#include "core/case_file.hpp"
+#include "core/series_table.hpp"
+#include "core/state_io.hpp"
+#include "thermal/cvode_solver.hpp"
+#include "thermal/thermal_network.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace abrade::coupling {
+
+/// Validation of the [thermal] and [material] keys that needs no body (before packing).
+void check_thermal_keys(const core::CaseFile& c, const core::Shape& shape);
+/// The sets the [thermal] keys name exist in the body and are not empty.
+void check_thermal_sets(const core::CaseFile& c, const core::Body& body);
+
+/// Highest point of the isotherm T = level, interpolated along the intact beams whose
+/// ends straddle it (0 when no element reaches it); reference positions.
+double isotherm_height(const core::Body& body, const std::vector<double>& temperature, double level,
+                       const std::vector<unsigned char>* broken = nullptr);
+
+class HeatStage final : public core::StateOwner {
+  public:
+    /// The network from [material] and [thermal], the held sets, the solver settings.
+    HeatStage(const core::CaseFile& c, const core::Body& body);
+
+    // What the effects add.
+    void add_imposed_flux(const core::CaseFile& c, const core::Body& body);
+    void add_convection(const core::CaseFile& c, const core::Body& body);
+    void add_source(thermal::HeatSource s) { network_->add_source(std::move(s)); }
+    bool contact_conduction = false;
+
+    /// Once the sources are in: the solver at the initial temperature. broken: the
+    /// beams that no longer conduct (empty without beams).
+    void start(std::span<const unsigned char> broken);
+    /// Advances to t, books the heat that came in (trapezoid of the boundary power
+    /// as the solver saw it).
+    void advance(double t);
+    /// The contacts of the next interval: each touching element's normal force (N),
+    /// and the conducting element pairs (contact_conduction).
+    void set_contact_forces(const std::vector<double>& normal_force);
+    void set_contacts(const std::vector<thermal::ThermalNetwork::ContactPair>& pairs);
+    /// The sources jumped: the solver restarts its history.
+    void reinit() { solver_->reinit(); }
+
+    const std::vector<double>& temperatures() const { return solver_->temperatures(); }
+    thermal::TemperatureSolver& solver() { return *solver_; }
+    double initial() const { return initial_; }
+    double wall_s() const { return wall_s_; }
+    void add_wall_s(double s) { wall_s_ += s; }
+
+    /// Series columns: peak_temperature, isotherm_200C_height, and with balance the
+    /// heat in, the enthalpy and the solver's steps.
+    static std::vector<core::SeriesColumn> columns(bool balance);
+    void add_row(std::vector<double>& row, const core::Body& body,
+                 const std::vector<unsigned char>* broken, bool balance);
+    void add_measures(nlohmann::json& m, const core::Body& body,
+                      const std::vector<unsigned char>* broken) const;
+
+    std::string state_group() const override { return "thermal"; }
+    void save(core::StateWriter& out) const override;
+    void restore(const core::StateReader& in) override;
+
+  private:
+    std::unique_ptr<thermal::ThermalNetwork> network_;
+    std::unique_ptr<thermal::TemperatureSolver> solver_;
+    thermal::CvodeSettings cvode_;
+    bool explicit_ = false;
+    double initial_ = 293.15;   ///< K
+    std::vector<Index> heated_; ///< elements receiving the imposed flux
+    double heated_area_ = 0.0;  ///< m2
+    double energy_in_ = 0.0, peak_ = 0.0, wall_s_ = 0.0;
+    Index conducting_max_ = 0;
+    void make_solver(std::vector<double> start, double t0);
+    const char* solver_name() const { return explicit_ ? "explicit" : "cvode"; }
+};
+
+} // namespace abrade::coupling

@@ -1,0 +1,101 @@
+#include "coupling/mechanics_stage.hpp"
+
+#include "mechanics/integrator.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <limits>
+
+namespace abrade::coupling {
+
+using namespace mechanics;
+
+namespace {
+double micro_density(const core::CaseFile& c, const core::Body& body) {
+    double volume = 0.0;
+    for (Index i = 0; i < body.elements.size(); ++i)
+        volume += body.elements.volume(i);
+    return c.real("micro.total_mass") / volume;
+}
+} // namespace
+
+MechanicsStage::MechanicsStage(const core::CaseFile& c, const core::Body& body)
+    : rho_mu(micro_density(c, body)) {
+    s = ElementState::at_rest(body.elements, rho_mu);
+    contact.stiffness = c.real("contact.stiffness");
+    contact.restitution = c.real("contact.restitution");
+    contact.friction = c.real("contact.friction");
+    contact.friction_third = c.real("contact.friction_third_body");
+    contact.adhesion = c.real("contact.adhesion");
+    contact.adhesion_plane = c.real("contact.adhesion_workpiece");
+    contact.adhesion_range = c.real("contact.adhesion_range");
+    laws = ContactLaws(contact);
+    load.assign(body.elements.size(), Vec3::Zero());
+}
+
+void MechanicsStage::finish(const core::CaseFile& c, const core::Body& body) {
+    contacts = std::make_unique<WearContacts>(body.elements.radius, laws);
+    contacts->set_restore_beams(beams.get());
+    crit = critical_time_step(s, beams.get(), contact.stiffness);
+    dt = c.real_if("run.dt").value_or(c.real("run.dt_factor") * crit.dt);
+    if (dt > crit.dt)
+        std::cerr << "abrade: warning: time step " << dt << " s is above the critical estimate "
+                  << crit.dt << " s (element " << crit.element << ")\n";
+    n_steps = static_cast<long>(std::ceil(c.real("run.t_end") / dt - 1e-9));
+    watch.emplace(total_load, body.report.mean_radius, dt, crit);
+    escape.emplace(s.x, c.real("run.escape_distance"));
+    if (const char* nan = std::getenv("ABRADE_TEST_INJECT_NAN")) inject_nan_step_ = std::atol(nan);
+}
+
+void MechanicsStage::forces(const std::vector<unsigned char>& third) {
+    const Index n = s.size();
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+        s.f[i] = load[i];
+        s.torque[i].setZero();
+    }
+    if (beams) beams->add_forces(s);
+    contacts->add_forces(s, third, beams.get());
+}
+
+void MechanicsStage::start(const std::vector<unsigned char>& third) {
+    watch->set_stored_at_start(contacts->elastic_energy(s, beams.get()));
+    forces(third);
+}
+
+void MechanicsStage::step(long step, double, const std::vector<unsigned char>& third) {
+    const IntegratorSettings settings{dt, 0.0};
+    kick_drift(s, settings);
+    forces(third);
+    if (step == inject_nan_step_) s.f[s.size() / 2].x() = std::numeric_limits<double>::quiet_NaN();
+    kick(s, settings);
+}
+
+void MechanicsStage::after_step(long step, double t) {
+    watch->check(step, t, step % 10 == 0 || step == n_steps, s, load, beams.get());
+    escape->apply(s);
+}
+
+std::vector<core::StateOwner*> MechanicsStage::owners() {
+    std::vector<core::StateOwner*> out{this};
+    if (beams) out.push_back(beams.get());
+    out.push_back(contacts.get()); // after the beams: its list skips the bonded pairs
+    out.push_back(&*watch);
+    out.push_back(&*escape);
+    return out;
+}
+
+void MechanicsStage::add_measures(nlohmann::json& m) const {
+    m["escaped_elements"] = escape->count();
+    m["escaped_kinetic_energy_J"] = escape->energy();
+    m["contact_energy_at_start_J"] = watch->stored_at_start();
+    m["dt_s"] = dt;
+    m["dt_critical_estimate_s"] = crit.dt;
+    m["steps_planned"] = n_steps;
+    m["micro_density_kg_m3"] = rho_mu;
+    m["load_N"] = total_load;
+    m["contact_rebuilds"] = contacts->rebuilds();
+}
+
+} // namespace abrade::coupling

@@ -1,0 +1,65 @@
+#pragma once
+// The mechanical part of a scene: the elements' motion (velocity Verlet), the
+// forces of the effects that ask for them (cohesive beams, contact laws, the load
+// on the pressure surface), the energy watch and the escape guard. The effects'
+// builders fill in beams, laws and load; finish() then makes the contacts and
+// chooses the time step.
+#include "core/body.hpp"
+#include "core/case_file.hpp"
+#include "core/state_io.hpp"
+#include "mechanics/cohesive_beams.hpp"
+#include "mechanics/energy_watch.hpp"
+#include "mechanics/escape_guard.hpp"
+#include "mechanics/time_step.hpp"
+#include "mechanics/wear_contacts.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <optional>
+
+namespace abrade::coupling {
+
+class MechanicsStage final : public core::StateOwner {
+  public:
+    /// Elements at rest, with the micro density of mass scaling.
+    MechanicsStage(const core::CaseFile& c, const core::Body& body);
+
+    // What the effects build.
+    std::unique_ptr<mechanics::CohesiveBeams> beams;
+    mechanics::ContactParams contact;
+    mechanics::ContactLaws laws;
+    std::vector<Vec3> load; ///< N per element, constant
+    double total_load = 0.0;
+
+    /// After the effects: contacts, critical and chosen time step, guards.
+    void finish(const core::CaseFile& c, const core::Body& body);
+    /// Before the first step: the contacts' elastic energy, the first forces.
+    void start(const std::vector<unsigned char>& third);
+    /// One step to time t: kick, drift, forces, kick.
+    void step(long step, double t, const std::vector<unsigned char>& third);
+    /// After the step and the coupling: energy watch, escapes.
+    void after_step(long step, double t);
+
+    mechanics::ElementState s;
+    std::unique_ptr<mechanics::WearContacts> contacts;
+    std::optional<mechanics::EnergyWatch> watch;
+    std::optional<mechanics::EscapeGuard> escape;
+    double rho_mu = 0.0, dt = 0.0;
+    long n_steps = 0;
+    mechanics::CriticalStep crit{};
+
+    /// The owners of mechanical state, in restore order (this one holds the elements).
+    std::vector<core::StateOwner*> owners();
+    std::string state_group() const override { return "elements"; }
+    void save(core::StateWriter& out) const override { s.save(out); }
+    void restore(const core::StateReader& in) override { s.restore(in); }
+    /// dt, critical step, density, load, rebuilds, escapes, energy at the start.
+    void add_measures(nlohmann::json& m) const;
+
+  private:
+    void forces(const std::vector<unsigned char>& third);
+    long inject_nan_step_ = -1; ///< test hook ABRADE_TEST_INJECT_NAN=STEP
+};
+
+} // namespace abrade::coupling

@@ -1,0 +1,137 @@
+#include "coupling/effect_registry.hpp"
+#include "coupling/scene.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace abrade::coupling {
+
+Scene::Scene(const core::CaseFile& case_file, core::Body& b, std::vector<std::string> e)
+    : c(case_file), body(b), effects(std::move(e)) {}
+
+double Scene::time_of(long k) const {
+    return mech ? static_cast<double>(k) * dt
+                : std::min(static_cast<double>(k) * dt, c.real("run.t_end"));
+}
+
+std::string Scene::joined_effects() const {
+    std::string out;
+    for (const auto& e : effects)
+        out += (out.empty() ? "" : ",") + e;
+    return out;
+}
+
+std::vector<core::StateOwner*> Scene::owners() {
+    std::vector<core::StateOwner*> out;
+    if (mech) out = mech->owners();
+    if (wear) out.push_back(&*wear);
+    if (heat) out.push_back(&*heat);
+    out.push_back(&output);
+    return out;
+}
+
+namespace {
+
+// The fields and series columns of the parts the scene has, nothing else.
+void publish(Scene& s) {
+    using core::FieldLocation;
+    auto reals = [&](std::string name, std::string unit, FieldLocation where, int comp,
+                     std::function<std::span<const double>()> get) {
+        s.output.fields.publish(
+            {std::move(name), std::move(unit), where, comp, std::move(get), {}});
+    };
+    auto flags = [&](std::string name, FieldLocation where,
+                     std::function<std::span<const unsigned char>()> get) {
+        s.output.fields.publish({std::move(name), "-", where, 1, {}, std::move(get)});
+    };
+    std::vector<core::SeriesColumn> cols{{"time", "s", "time_s"}};
+    if (s.mech) {
+        auto& st = s.mech->s;
+        reals("velocity", "m/s", FieldLocation::Element, 3,
+              [&st] { return std::span<const double>(st.v.data()->data(), 3 * st.v.size()); });
+        // Eigen keeps a quaternion as (x, y, z, w).
+        reals("orientation", "-", FieldLocation::Element, 4, [&st] {
+            return std::span<const double>(st.q.data()->coeffs().data(), 4 * st.q.size());
+        });
+        reals("angular_velocity", "rad/s", FieldLocation::Element, 3,
+              [&st] { return std::span<const double>(st.w.data()->data(), 3 * st.w.size()); });
+    }
+    if (s.heat) {
+        auto& h = *s.heat;
+        reals("temperature", "K", FieldLocation::Element, 1,
+              [&h] { return std::span<const double>(h.temperatures()); });
+    }
+    if (s.wear) {
+        auto& w = *s.wear;
+        flags("third_body", FieldLocation::Element,
+              [&w] { return std::span<const unsigned char>(w.third()); });
+        const auto wear_cols = WearMeasures::columns();
+        cols.insert(cols.end(), wear_cols.begin(), wear_cols.end());
+        cols.insert(cols.end(), {{"touching_elements", "-", "touching_elements"},
+                                 {"kinetic_energy", "J", "kinetic_energy_J"},
+                                 {"escaped_elements", "-", "escaped_elements"}});
+    }
+    if (s.mech && s.mech->beams) {
+        auto& b = *s.mech->beams;
+        const auto beam = FieldLocation::Beam;
+        reals("von_mises", "Pa", beam, 1, [&b] { return std::span<const double>(b.von_mises()); });
+        reals("normal_stress", "Pa", beam, 1,
+              [&b] { return std::span<const double>(b.normal_stress()); });
+        reals("shear_stress", "Pa", beam, 1,
+              [&b] { return std::span<const double>(b.shear_stress()); });
+        flags("broken", beam, [&b] { return std::span<const unsigned char>(b.broken()); });
+        reals("break_time", "s", beam, 1, [&b] { return std::span<const double>(b.break_time()); });
+    }
+    if (s.heat) {
+        const auto heat_cols = HeatStage::columns(!s.mech);
+        cols.insert(cols.end(), heat_cols.begin(), heat_cols.end());
+    }
+    s.output.series = core::SeriesTable(std::move(cols));
+}
+
+} // namespace
+
+std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
+                                   const std::vector<std::string>& effects) {
+    const auto t_start = std::chrono::steady_clock::now();
+    auto scene = std::make_unique<Scene>(c, body, effects);
+    Scene& s = *scene;
+    const std::vector<double> dir = c.reals("workpiece.sliding_direction");
+    s.workpiece.sliding_direction = Vec3(dir[0], dir[1], 0.0).normalized();
+    s.workpiece.speed = c.real("workpiece.speed");
+    s.interval = c.integer("coupling.interval");
+    if (any_mechanical(effects)) {
+        // The body touches the workpiece at t = 0.
+        double lowest = kInf;
+        for (Index i = 0; i < body.elements.size(); ++i)
+            lowest = std::min(lowest, body.elements.position[i].z() - body.elements.radius[i]);
+        for (auto& p : body.elements.position)
+            p.z() -= lowest;
+        s.mech.emplace(c, body);
+    }
+    for (const Effect& e : effect_registry())
+        if (std::binary_search(effects.begin(), effects.end(), e.name)) e.build(s);
+    if (s.mech) {
+        s.mech->finish(c, body);
+        s.wear.emplace(body, s.mech->beams.get());
+        s.dt = s.mech->dt;
+        s.n_steps = s.mech->n_steps;
+    } else {
+        // Without mechanics a step is an output interval, the last one cut at t_end.
+        s.dt = c.real("run.output_interval");
+        const double t_end = c.real("run.t_end");
+        while ((static_cast<double>(s.n_steps) + 1) * s.dt < t_end + 0.5 * s.dt)
+            ++s.n_steps;
+    }
+    if (s.heat) {
+        static const std::vector<unsigned char> none;
+        s.heat->start(s.broken() ? std::span<const unsigned char>(*s.broken())
+                                 : std::span<const unsigned char>(none));
+    }
+    publish(s);
+    s.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    return scene;
+}
+
+} // namespace abrade::coupling

@@ -1,0 +1,179 @@
+// The one step loop of every scene (staggered coupling, MODEL.md section 6): the
+// mechanics step explicitly; at each coupling boundary the temperatures advance over
+// the interval with its heat input, then the contacts set the next interval's heat
+// and conduction and the beams take the new temperatures. Output, progress, the stop
+// signal, the energy watch and checkpoints are written here once for all scenes.
+#include "core/errors.hpp"
+#include "core/progress.hpp"
+#include "core/stop_signal.hpp"
+#include "coupling/checkpoint.hpp"
+#include "coupling/scene.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace abrade::coupling {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// The contacts' conduction over the next interval (effect contact_conduction): every
+// touching pair no intact beam joins, contact radius a = sqrt(R_eff overlap).
+void conduct_contacts(Scene& s) {
+    if (!s.heat || !s.mech || !s.heat->contact_conduction) return;
+    std::vector<thermal::ThermalNetwork::ContactPair> pairs;
+    for (const auto& t : s.mech->contacts->touching_pairs(s.mech->s, s.mech->beams.get()))
+        pairs.push_back({t.i, t.j, std::sqrt(t.r_eff * t.overlap)});
+    s.heat->set_contacts(pairs);
+}
+
+// What the contacts at the start of an interval give the heat: the sources' powers.
+void heat_from_contacts(Scene& s) {
+    if (s.heat && s.mech) s.heat->set_contact_forces(s.mech->contacts->plane_normal_force());
+}
+
+void temperatures_to_beams(Scene& s) {
+    if (s.heat && s.mech && s.mech->beams && s.beam_temperature.active())
+        s.beam_temperature.apply(*s.mech->beams, s.heat->temperatures());
+}
+
+void output(Scene& s, double t) {
+    std::vector<double> row{t};
+    if (s.wear) {
+        s.wear->add_row(row);
+        row.insert(row.end(),
+                   {static_cast<double>(s.mech->contacts->touching()), s.mech->s.kinetic_energy(),
+                    static_cast<double>(s.mech->escape->count())});
+    }
+    if (s.heat) s.heat->add_row(row, s.body, s.broken(), !s.mech);
+    // The force kernel keeps no stresses; the published beam fields ask for them.
+    if (s.mech && s.mech->beams && s.output.writes_fields())
+        s.mech->beams->update_stress(s.mech->s);
+    const std::span<const Vec3> positions =
+        s.mech ? std::span<const Vec3>(s.mech->s.x) : std::span<const Vec3>();
+    s.output.write(s.step, t, s.dt, row, s.body, positions);
+}
+
+nlohmann::json measures(Scene& s) {
+    nlohmann::json m;
+    if (s.wear) s.wear->add_measures(m, s.body);
+    if (s.heat) {
+        s.heat->add_measures(m, s.body, s.broken());
+        if (s.mech) m["coupling_interval_steps"] = s.interval;
+    }
+    const double mech_s = s.loop_s - (s.heat ? s.heat->wall_s() : 0.0);
+    if (s.mech) {
+        s.mech->add_measures(m);
+        m["wear_height_um"] = 1e6 * s.wear->height();
+        m["steps"] = s.step;
+        m["mechanics_wall_s"] = mech_s;
+        const double steps_run = static_cast<double>(s.step - s.restart_step);
+        m["element_steps_per_s"] =
+            mech_s > 0 ? static_cast<double>(s.body.elements.size()) * steps_run / mech_s : 0.0;
+        m["checkpoint"] = s.checkpoint;
+    } else if (s.heat) {
+        m["steps"] = s.heat->solver().stats().steps;
+    }
+    m["scene_setup_wall_s"] = s.setup_s;
+    if (!s.restarted_from.empty()) {
+        m["restarted_from"] = s.restarted_from;
+        m["restart_step"] = s.restart_step;
+    }
+    return m;
+}
+
+} // namespace
+
+nlohmann::json run_scene(Scene& s, const SceneIo& io) {
+    if (!io.restart.empty()) {
+        restore_checkpoint(s, io.restart);
+        conduct_contacts(s); // from the restored positions and list, as at the boundary
+    }
+    const bool restarted = !s.restarted_from.empty();
+    s.output.open(io.out, io.vtk, io.results_h5, s.body, restarted ? s.step : -1);
+    // Only scenes with mechanics restart: a thermal-only run is short.
+    const bool checkpoints = s.mech.has_value();
+    const auto checkpoint = [&] {
+        s.checkpoint = std::filesystem::absolute(io.out / "checkpoint.h5").string();
+        save_checkpoint(s, s.checkpoint);
+    };
+    if (!restarted) {
+        if (s.mech) s.mech->start(s.wear->third());
+        heat_from_contacts(s);
+        conduct_contacts(s);
+        temperatures_to_beams(s);
+        output(s, 0.0);
+    }
+    core::Progress progress("run", io.quiet);
+    const double t_end = s.c.real("run.t_end"), dt_out = s.c.real("run.output_interval");
+    const double ckpt_dt = checkpoints ? s.c.real("output.checkpoint_interval") : 0.0;
+    double next_ckpt =
+        ckpt_dt > 0 ? (std::floor(static_cast<double>(s.step) * s.dt / ckpt_dt) + 1) * ckpt_dt
+                    : kInf;
+    int stopped = 0;
+    const auto t_loop = Clock::now();
+    const long first = s.step + 1;
+    try {
+        for (long step = first; step <= s.n_steps; ++step) {
+            s.step = step;
+            const double t = s.time_of(step);
+            if (s.mech) {
+                s.mech->step(step, t, s.wear->third());
+                if (s.failure) s.wear->tear_off(*s.mech->beams, s.mech->s.fixed, t);
+            }
+            const bool boundary = s.coupling_boundary(step);
+            if (s.heat && boundary) {
+                const auto t0 = Clock::now();
+                s.heat->advance(t);
+                if (s.mech) {
+                    heat_from_contacts(s);
+                    conduct_contacts(s);
+                    s.heat->reinit(); // the sources jumped: restart the BDF history
+                }
+                temperatures_to_beams(s);
+                s.heat->add_wall_s(seconds_since(t0));
+            }
+            if (s.mech) s.mech->after_step(step, t);
+            const bool out_now =
+                t >= static_cast<double>(s.next_output) * dt_out - 0.5 * s.dt || step == s.n_steps;
+            // A stop request waits for the coupling boundary, where the state is whole.
+            stopped = boundary ? core::stop_requested() : 0;
+            if (out_now || stopped) {
+                output(s, t);
+                if (out_now) ++s.next_output;
+                std::ostringstream text;
+                text.precision(3);
+                text << "t = " << t * 1e3 << " ms, " << step << " steps, "
+                     << static_cast<double>(step - first + 1) /
+                            std::max(seconds_since(t_loop), 1e-9)
+                     << " steps/s";
+                progress.update(t / t_end, text.str());
+            }
+            if (boundary && t >= next_ckpt - 0.5 * s.dt && step < s.n_steps) {
+                checkpoint();
+                next_ckpt = (std::floor(t / ckpt_dt) + 1) * ckpt_dt;
+            }
+            if (stopped) break;
+        }
+    } catch (const NumericalError&) {
+        // What the run had stays readable: the series so far goes into results.h5.
+        s.output.write_series();
+        throw;
+    }
+    if (checkpoints) checkpoint();
+    s.output.write_series();
+    progress.done(
+        stopped ? (checkpoints ? "(stopped by signal, checkpoint written)" : "(stopped by signal)")
+                : "");
+    s.loop_s = seconds_since(t_loop);
+    nlohmann::json m = measures(s);
+    if (stopped) m["stopped_by_signal"] = stopped;
+    return m;
+}
+
+} // namespace abrade::coupling

@@ -1,0 +1,130 @@
+#include "coupling/wear_measures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace abrade::coupling {
+
+double cap_height_for_volume(double r, double v) {
+    double h = std::sqrt(v / (kPi * r)); // small cap: v ~ pi h^2 r
+    for (int it = 0; it < 50; ++it) {
+        const double f = kPi * h * h * (3 * r - h) / 3 - v, df = kPi * (2 * h * r - h * h);
+        if (df <= 0) break;
+        h -= f / df;
+    }
+    return h;
+}
+
+WearMeasures::WearMeasures(const core::Body& body, const mechanics::CohesiveBeams* beams)
+    : body_(body), beams_(beams) {
+    const auto n = static_cast<size_t>(body.elements.size());
+    third_.assign(n, 0);
+    had_beams_.assign(n, 0);
+    intact_.assign(n, 0);
+    if (beams)
+        for (Index k = 0; k < beams->size(); ++k) {
+            ++intact_[beams->first()[k]];
+            ++intact_[beams->second()[k]];
+        }
+    for (size_t i = 0; i < n; ++i) {
+        had_beams_[i] = intact_[i] > 0;
+        if (beams && !had_beams_[i]) ++without_beams_;
+    }
+}
+
+void WearMeasures::tear_off(mechanics::CohesiveBeams& beams, std::vector<unsigned char>& fixed,
+                            double t) {
+    const std::vector<Index> now = beams.apply_failure(t);
+    broken_ += static_cast<Index>(now.size());
+    for (const Index k : now)
+        for (const Index e : {beams.first()[k], beams.second()[k]}) {
+            if (--intact_[e] != 0 || !had_beams_[e] || third_[e]) continue;
+            third_[e] = 1;
+            ++third_count_;
+            volume_ += body_.elements.volume(e);
+            max_height_ =
+                std::max(max_height_, body_.elements.position[e].z() + body_.elements.radius[e]);
+            fixed[e] = 0; // a torn-off element is free
+            if (onset_ < 0) onset_ = t;
+        }
+}
+
+double WearMeasures::height() const {
+    const auto k = body_.shape.kind;
+    const bool round = k == core::ShapeKind::HalfSphere || k == core::ShapeKind::Cap ||
+                       k == core::ShapeKind::Sphere;
+    return round ? cap_height_for_volume(body_.shape.radius, volume_) : 0.0;
+}
+
+std::vector<core::SeriesColumn> WearMeasures::columns() {
+    return {{"wear_volume", "m^3", "wear_volume_mm3", 1e9},
+            {"wear_height", "m", "wear_height_um", 1e6},
+            {"third_body_count", "-", "third_body_count"},
+            {"broken_beams", "-", "broken_beams"}};
+}
+
+void WearMeasures::add_row(std::vector<double>& row) const {
+    row.insert(row.end(), {volume_, height(), static_cast<double>(third_count_),
+                           static_cast<double>(broken_)});
+}
+
+void WearMeasures::add_measures(nlohmann::json& m, core::Body& body) const {
+    std::vector<Index> third;
+    for (Index i = 0; i < static_cast<Index>(third_.size()); ++i)
+        if (third_[i]) third.push_back(i);
+    body.sets.set("third_body", third);
+
+    // Where beams broke: heights of broken beams (reference midpoints), and the cracks
+    // inside the grain (broken beams whose two elements are both still grain).
+    std::vector<double> heights;
+    Index cracks = 0;
+    if (beams_)
+        for (Index k = 0; k < beams_->size(); ++k) {
+            if (!beams_->broken()[k]) continue;
+            const Index a = beams_->first()[k], b = beams_->second()[k];
+            heights.push_back(0.5 *
+                              (body.elements.position[a].z() + body.elements.position[b].z()));
+            if (!third_[a] && !third_[b]) ++cracks;
+        }
+    std::sort(heights.begin(), heights.end());
+    auto quantile = [&](double q) {
+        if (heights.empty()) return 0.0;
+        return 1e6 * heights[static_cast<size_t>(q * static_cast<double>(heights.size() - 1))];
+    };
+    m["broken_beam_height_um"] = {
+        {"median", quantile(0.5)}, {"p90", quantile(0.9)}, {"max", quantile(1.0)}};
+    m["cracks_in_grain"] = cracks;
+    m["elements_without_beams"] = without_beams_;
+    m["wear_volume_mm3"] = volume_ * 1e9;
+    m["max_detached_height_um"] = 1e6 * max_height_;
+    m["wear_onset_ms"] = onset_ < 0 ? nlohmann::json(nullptr) : nlohmann::json(onset_ * 1e3);
+    m["third_body_count"] = third_count_;
+    m["broken_beams"] = broken_;
+}
+
+void WearMeasures::save(core::StateWriter& out) const {
+    out.flags("third_body", third_);
+    out.ints("intact_beams", intact_);
+    out.real("wear_volume", volume_);
+    out.real("onset", onset_);
+    out.real("max_height", max_height_);
+    out.count("third_count", third_count_);
+    out.count("broken_count", broken_);
+}
+
+void WearMeasures::restore(const core::StateReader& in) {
+    std::vector<unsigned char> third = in.flags("third_body");
+    std::vector<int> intact = in.ints("intact_beams");
+    if (third.size() != third_.size() || intact.size() != intact_.size())
+        throw std::runtime_error("restart: the checkpoint's wear does not match this scene");
+    third_ = std::move(third);
+    intact_ = std::move(intact);
+    volume_ = in.real("wear_volume");
+    onset_ = in.real("onset");
+    max_height_ = in.real("max_height");
+    third_count_ = static_cast<Index>(in.count("third_count"));
+    broken_ = static_cast<Index>(in.count("broken_count"));
+}
+
+} // namespace abrade::coupling

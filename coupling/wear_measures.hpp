@@ -1,0 +1,51 @@
+#pragma once
+// Wear (MODEL.md section 2): an element that had beams and has lost all of them is
+// third body; the wear is the third body's volume, its height the cap of the
+// body's sphere with that volume. Also where beams broke (heights of broken beams,
+// cracks inside the grain).
+#include "core/body.hpp"
+#include "core/series_table.hpp"
+#include "core/state_io.hpp"
+#include "mechanics/cohesive_beams.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace abrade::coupling {
+
+/// Height of the cap of a sphere of radius r whose volume is v (Newton).
+double cap_height_for_volume(double r, double v);
+
+class WearMeasures final : public core::StateOwner {
+  public:
+    WearMeasures(const core::Body& body, const mechanics::CohesiveBeams* beams);
+    /// Breaks the beams over their strength; elements left without any become third
+    /// body (and free: the load's holds no longer apply).
+    void tear_off(mechanics::CohesiveBeams& beams, std::vector<unsigned char>& fixed, double t);
+    /// 1 for third-body elements.
+    const std::vector<unsigned char>& third() const { return third_; }
+    double volume() const { return volume_; }
+    /// The cap height of the volume on a spherical body, 0 on others.
+    double height() const;
+    Index broken() const { return broken_; }
+    Index third_count() const { return third_count_; }
+
+    /// Series columns: wear_volume, wear_height, third_body_count, broken_beams.
+    static std::vector<core::SeriesColumn> columns();
+    void add_row(std::vector<double>& row) const;
+    /// Also sets the body's set third_body.
+    void add_measures(nlohmann::json& m, core::Body& body) const;
+
+    std::string state_group() const override { return "wear"; }
+    void save(core::StateWriter& out) const override;
+    void restore(const core::StateReader& in) override;
+
+  private:
+    const core::Body& body_;
+    const mechanics::CohesiveBeams* beams_;
+    std::vector<unsigned char> third_, had_beams_;
+    std::vector<int> intact_;
+    double volume_ = 0.0, onset_ = -1.0, max_height_ = 0.0;
+    Index third_count_ = 0, broken_ = 0, without_beams_ = 0;
+};
+
+} // namespace abrade::coupling

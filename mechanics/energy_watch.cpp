@@ -1,0 +1,66 @@
+#include "mechanics/energy_watch.hpp"
+
+#include "core/errors.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace abrade::mechanics {
+
+void EnergyWatch::check(long step, double t, bool check_energy, const ElementState& s,
+                        const std::vector<Vec3>& load, const CohesiveBeams* beams) {
+    auto fail_if = [&](bool bad, const char* field, Index i, const Vec3& value) {
+        if (!bad) return;
+        std::ostringstream os;
+        os << "non-finite " << field << " (" << value.x() << ", " << value.y() << ", " << value.z()
+           << ") of element " << i << " at t = " << t << " s (step " << step << ")";
+        throw NumericalError(os.str());
+    };
+    const Index n = s.size();
+    double load_power = 0.0;
+    for (Index i = 0; i < n; ++i) {
+        fail_if(!s.f[i].allFinite(), "force", i, s.f[i]);
+        fail_if(!s.torque[i].allFinite(), "torque", i, s.torque[i]);
+        fail_if(!s.x[i].allFinite(), "position", i, s.x[i]);
+        fail_if(!s.v[i].allFinite(), "velocity", i, s.v[i]);
+        fail_if(!s.w[i].allFinite(), "angular velocity", i, s.w[i]);
+        load_power += load[i].dot(s.v[i]);
+    }
+    work_ += dt_ * std::abs(load_power);
+    if (!check_energy) return;
+    const double ke = s.kinetic_energy();
+    Index worst = 0;
+    for (Index i = 0; i < n; ++i)
+        if (s.mass[i] * s.v[i].squaredNorm() > s.mass[worst] * s.v[worst].squaredNorm()) worst = i;
+    const double strain = beams ? beams->strain_energy(s) : 0.0;
+    // Friction and contacts can only feed so much.
+    const double bound = 100.0 * (work_ + stored0_ + total_load_ * 1e-6) + 1e-9;
+    // A thousandfold rise over ten steps above a floor is not physics.
+    const double floor = 1e-3 * total_load_ * length_ + 1e-15;
+    const bool runaway = ke + strain > floor && ke + strain > 1e3 * last_energy_;
+    last_energy_ = ke + strain;
+    if (!std::isfinite(ke) || ke + strain > bound || runaway) {
+        std::ostringstream os;
+        os << "unstable integration: mechanical energy " << ke + strain << " J ("
+           << (runaway ? "a thousandfold rise in ten steps" : "over 100x the work done")
+           << ", work of the load " << work_ << " J, stored at the start " << stored0_
+           << " J) at t = " << t << " s (step " << step << ", dt " << dt_
+           << " s, critical estimate " << crit_.dt << " s); fastest element " << worst << " at ("
+           << s.x[worst].transpose() << ") m";
+        throw NumericalError(os.str());
+    }
+}
+
+void EnergyWatch::save(core::StateWriter& out) const {
+    out.real("work", work_);
+    out.real("last_energy", last_energy_);
+    out.real("contact_energy_at_start", stored0_);
+}
+
+void EnergyWatch::restore(const core::StateReader& in) {
+    work_ = in.real("work");
+    last_energy_ = in.real("last_energy");
+    stored0_ = in.real("contact_energy_at_start");
+}
+
+} // namespace abrade::mechanics
