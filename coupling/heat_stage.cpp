@@ -200,7 +200,7 @@ std::vector<core::SeriesColumn> HeatStage::columns(bool balance) {
     if (balance)
         c.insert(c.end(), {{"energy_in", "J", "energy_in_J"},
                            {"enthalpy", "J", "enthalpy_J"},
-                           {"cvode_steps", "-", "cvode_steps"}});
+                           {"solver_steps", "-", "solver_steps"}});
     return c;
 }
 
