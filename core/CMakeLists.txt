@@ -6,6 +6,7 @@ add_library(abrade_core
   packing.cpp
   shape.cpp
   body_builder.cpp
+  case_sets.cpp
   progress.cpp
   state_io.cpp
   stop_signal.cpp

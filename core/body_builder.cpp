@@ -1,5 +1,7 @@
 #include "core/body_builder.hpp"
 
+#include "core/case_sets.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -121,6 +123,15 @@ void make_sets(const CaseFile& c, Body& body) {
         body.sets.set("top_zone", top);
     }
     body.sets.set("third_body", {});
+    // Elements with at least one beam: a rattler of the packing carries no load.
+    std::vector<unsigned char> has_beam(static_cast<size_t>(e.size()), 0);
+    for (Index k = 0; k < body.beams.size(); ++k)
+        has_beam[body.beams.i[k]] = has_beam[body.beams.j[k]] = 1;
+    std::vector<Index> bonded;
+    for (Index i = 0; i < e.size(); ++i)
+        if (has_beam[i]) bonded.push_back(i);
+    body.sets.set("bonded", bonded);
+    make_case_sets(c, body);
 }
 
 } // namespace abrade::core

@@ -4,6 +4,7 @@
 
 #include <toml.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -24,7 +25,7 @@ double unit_factor(const std::string& si, const std::string& given) {
         {"W/m2K", {{"W/m2K", 1}}},
         {"m/s", {{"m/s", 1}}},
         {"Pa", {{"Pa", 1}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}}},
-        {"N", {{"N", 1}, {"mN", 1e-3}}},
+        {"N", {{"N", 1}, {"mN", 1e-3}, {"uN", 1e-6}}},
         {"W/m2", {{"W/m2", 1}, {"W/mm2", 1e6}}},
         {"kg", {{"kg", 1}, {"g", 1e-3}}},
     };
@@ -37,7 +38,7 @@ double unit_factor(const std::string& si, const std::string& given) {
 std::string units_for(const std::string& si) {
     static const std::map<std::string, std::string> names = {
         {"m", "m, mm, um, nm"}, {"s", "s, ms, us, ns"},  {"Pa", "Pa, kPa, MPa, GPa"},
-        {"N", "N, mN"},         {"W/m2", "W/m2, W/mm2"}, {"kg", "kg, g"}};
+        {"N", "N, mN, uN"},     {"W/m2", "W/m2, W/mm2"}, {"kg", "kg, g"}};
     const auto it = names.find(si);
     return it == names.end() ? "" : it->second;
 }
@@ -54,12 +55,23 @@ int line_of(const TomlValue& v) {
 
 std::string valid_keys_of(const std::string& table) {
     std::string out;
+    const std::string wild = wildcard_path(table + ".x");
+    const std::string wild_table = wild.substr(0, wild.rfind('.'));
     for (const auto& k : case_keys()) {
         const auto dot = k.path.rfind('.');
         const std::string t = dot == std::string::npos ? "" : k.path.substr(0, dot);
-        if (t == table) out += (out.empty() ? "" : ", ") + k.path.substr(dot + 1);
+        if (t == table || t == wild_table)
+            out += (out.empty() ? "" : ", ") + k.path.substr(dot + 1);
     }
     return out;
+}
+
+// A top-level table of named tables ([set.NAME]) has keys only under "set.*".
+bool is_named_table(const std::string& table) {
+    const std::string prefix = table + ".*.";
+    for (const auto& k : case_keys())
+        if (k.path.rfind(prefix, 0) == 0) return true;
+    return false;
 }
 
 std::string valid_tables() {
@@ -224,13 +236,19 @@ void flatten(const TomlValue& table, const std::string& prefix, const std::strin
     for (const auto& [key, v] : table.as_table()) {
         const std::string path = prefix.empty() ? key : prefix + "." + key;
         if (v.is_table()) {
-            if (prefix.empty() && valid_keys_of(path).empty())
+            if (prefix.empty() && valid_keys_of(path).empty() && !is_named_table(path))
                 throw InputError(source, line_of(v),
                                  "unknown table [" + path + "]; valid tables: " + valid_tables());
             flatten(v, path, source, out);
             continue;
         }
         const KeySpec* spec = find_key(path);
+        if (prefix.empty() == false && prefix.find('.') == std::string::npos &&
+            is_named_table(prefix) && !spec)
+            throw InputError(source, line_of(v),
+                             "[" + prefix + "] holds named tables: write [" + prefix +
+                                 ".NAME] with " + valid_keys_of(prefix + ".NAME") + "; '" + key +
+                                 "' is not one");
         if (!spec) {
             const std::string t = prefix;
             const std::string valid = valid_keys_of(t);
@@ -351,6 +369,28 @@ void CaseFile::fail(const std::string& path, const std::string& what) const {
     const auto it = values_.find(path);
     const std::string source = it == values_.end() ? file_ : it->second.source;
     throw InputError(source, line(path), "key '" + path + "': " + what);
+}
+
+std::vector<std::string> CaseFile::names(const std::string& table) const {
+    std::vector<std::string> out;
+    const std::string prefix = table + ".";
+    for (const auto& [path, v] : values_) {
+        if (path.rfind(prefix, 0) != 0) continue;
+        const auto end = path.find('.', prefix.size());
+        if (end == std::string::npos) continue;
+        std::string name = path.substr(prefix.size(), end - prefix.size());
+        if (out.empty() || out.back() != name) out.push_back(std::move(name));
+    }
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+int CaseFile::table_line(const std::string& table) const {
+    int line = 0;
+    for (const auto& [path, v] : values_)
+        if (path.rfind(table + ".", 0) == 0 && v.line > 0 && (line == 0 || v.line < line))
+            line = v.line;
+    return line;
 }
 
 std::map<std::string, std::string> CaseFile::given() const {

@@ -43,6 +43,10 @@ class CaseFile {
     const std::string& file() const { return file_; }
     /// Folder of the case file; relative paths in the case are relative to it.
     const std::filesystem::path& dir() const { return dir_; }
+    /// Names of the named tables given under table ([set.clamp] -> "clamp"), sorted.
+    std::vector<std::string> names(const std::string& table) const;
+    /// First line of a named table's keys (0 when none came from the file).
+    int table_line(const std::string& table) const;
     /// Every key given explicitly, with its value as text (for summary.json).
     std::map<std::string, std::string> given() const;
 

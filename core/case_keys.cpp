@@ -86,6 +86,79 @@ std::vector<KeySpec> make_keys() {
                  "Height of the plane splitting bottom_zone (below) from top_zone (above); "
                  "absent: no zones."));
 
+    // [set.NAME]: sets of elements by region, or combined from other sets
+    add("set.*.region", T::String, "-", "\"\"",
+        "all, box (min, max), sphere (centre, radius), cylinder (centre, axis, radius), "
+        "half_space ((x - point) . normal >= 0), boundary (within distance of a boundary part), "
+        "ids (a file of element indices); empty: a combination (union, intersection, "
+        "difference). Element centres, as packed.")
+        .choices = {"", "all", "box", "boundary", "cylinder", "half_space", "ids", "sphere"};
+    add("set.*.min", T::RealList, "m", "", "box: lowest corner [x, y, z].");
+    add("set.*.max", T::RealList, "m", "", "box: highest corner [x, y, z].");
+    add("set.*.centre", T::RealList, "m", "", "sphere, cylinder: centre [x, y, z].");
+    positive(add("set.*.radius", T::Real, "m", "", "sphere, cylinder: radius."));
+    add("set.*.axis", T::RealList, "-", "[0.0, 0.0, 1.0]", "cylinder: axis direction.");
+    add("set.*.point", T::RealList, "m", "", "half_space: a point of the plane.");
+    add("set.*.normal", T::RealList, "-", "", "half_space: the normal pointing into the set.");
+    add("set.*.part", T::String, "-", "\"\"", "boundary: the shape's boundary part.");
+    range(add("set.*.distance", T::Real, "m", "",
+              "boundary: elements whose surface is within this of the part (default half the "
+              "mean radius)."),
+          0, kBig);
+    add("set.*.file", T::String, "-", "\"\"",
+        "ids: file of element indices (whitespace separated), relative to the case file.");
+    add("set.*.union", T::StringList, "-", "[]", "Elements in any of these sets.");
+    add("set.*.intersection", T::StringList, "-", "[]", "Elements in all of these sets.");
+    add("set.*.difference", T::StringList, "-", "[]",
+        "Elements of the first set that are in none of the others.");
+    add("set.*.allow_empty", T::Boolean, "-", "false", "Accept an empty set (else exit 2).");
+
+    // [condition.NAME]: boundary conditions and loads on a set
+    add("condition.*.type", T::String, "-", "",
+        "fix (axes, rotation), velocity (prescribed), force (total, shared), temperature "
+        "(held), heat_flux, set_convection: each an effect of the registry (`abrade effects`).")
+        .choices = {"fix", "force", "heat_flux", "set_convection", "temperature", "velocity"};
+    add("condition.*.set", T::String, "-", "", "The set it acts on.");
+    add("condition.*.axes", T::StringList, "-", "[]", "fix: translations held.").choices = {
+        "x", "y", "z"};
+    add("condition.*.rotation", T::Boolean, "-", "false", "fix: rotation held.");
+    add("condition.*.velocity", T::RealList, "m/s", "",
+        "velocity: [vx, vy, vz] every element of the set moves with (those axes held), "
+        "times the ramp.");
+    add("condition.*.force", T::RealList, "N", "",
+        "force: total [Fx, Fy, Fz] on the set, times the ramp.");
+    add("condition.*.share", T::String, "-", "\"equal\"",
+        "force, heat_flux, set_convection: share over the set's elements equally or by area "
+        "(R_i^2).")
+        .choices = {"area", "equal"};
+    add("condition.*.ramp_times", T::RealList, "s", "[]",
+        "Times of a piecewise-linear factor on the value (strictly increasing; held after "
+        "the last). Empty: constant.");
+    add("condition.*.ramp_factors", T::RealList, "-", "[]", "The factor at ramp_times.");
+    add("condition.*.temperature", T::Real, "degC", "", "temperature: held at this value.");
+    range(add("condition.*.flux", T::Real, "W/m2", "", "heat_flux: flux density."), -kBig, kBig);
+    positive(add("condition.*.area", T::Real, "m2", "",
+                 "heat_flux, set_convection: the surface the set stands for."));
+    range(add("condition.*.h", T::Real, "W/m2K", "", "set_convection: coefficient."), 0, kBig);
+    add("condition.*.ambient", T::Real, "degC", "20.0", "set_convection: ambient temperature.");
+
+    // [damping]
+    range(add("damping.local", T::Real, "-", "0.0",
+              "Cundall's local damping: each force and torque component is reduced by this "
+              "times its magnitude against the velocity. 0: off."),
+          0, 1);
+    range(add("damping.viscous", T::Real, "1/s", "0.0",
+              "Viscous damping: a force -beta m v on each element. 0: off."),
+          0, kBig);
+    add("damping.set", T::String, "-", "\"\"", "The damped set; empty: every element.");
+
+    // [measure.NAME]: series of a set
+    add("measure.*.set", T::String, "-", "", "The set measured.");
+    add("measure.*.quantities", T::StringList, "-", "[\"displacement\"]",
+        "Series of the set's mean, min and max (force also its sum) per component, and of its "
+        "temperature: columns NAME.quantity_axis_stat in series.csv and results.h5.")
+        .choices = {"displacement", "force", "temperature", "velocity"};
+
     // [effects]
     add("effects.list", T::StringList, "-", "[]",
         "Effects the scene runs; nothing else is allocated or computed. Each effect, what it "
@@ -244,12 +317,26 @@ const std::vector<KeySpec>& case_keys() {
     return keys;
 }
 
-const KeySpec* find_key(const std::string& path) {
+namespace {
+const KeySpec* find_exact(const std::string& path) {
     const auto& keys = case_keys();
     const auto it =
         std::lower_bound(keys.begin(), keys.end(), path,
                          [](const KeySpec& k, const std::string& p) { return k.path < p; });
     return it != keys.end() && it->path == path ? &*it : nullptr;
+}
+} // namespace
+
+const KeySpec* find_key(const std::string& path) {
+    if (const KeySpec* k = find_exact(path)) return k;
+    return find_exact(wildcard_path(path));
+}
+
+std::string wildcard_path(const std::string& path) {
+    // table.NAME.key -> table.*.key: the keys of named tables ([set.clamp], ...).
+    const auto a = path.find('.'), b = path.rfind('.');
+    if (a == std::string::npos || a == b) return path;
+    return path.substr(0, a) + ".*" + path.substr(b);
 }
 
 std::string to_string(KeyType type) {

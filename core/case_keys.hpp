@@ -25,8 +25,11 @@ struct KeySpec {
 
 /// The whole table, sorted by path.
 const std::vector<KeySpec>& case_keys();
-/// The spec of a key, or nullptr.
+/// The spec of a key, or nullptr. A key of a named table, such as set.clamp.region,
+/// is found under its table's wildcard path, set.*.region.
 const KeySpec* find_key(const std::string& path);
+/// table.NAME.key -> table.*.key; other paths unchanged.
+std::string wildcard_path(const std::string& path);
 std::string to_string(KeyType type);
 /// Plain-text and Markdown listings (for `abrade keys`).
 std::string describe_keys(bool markdown);

@@ -1,9 +1,11 @@
 #include "coupling/effect_registry.hpp"
 
 #include "coupling/scene.hpp"
+#include "coupling/set_conditions.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace abrade::coupling {
@@ -297,6 +299,50 @@ std::vector<Effect> make_registry() {
          true,
          build_temperature_strength,
          check_temperature_strength});
+    // Conditions on a set ([condition.NAME], type = the name).
+    auto condition = [&add](std::string name, std::string doc, std::string room,
+                            std::vector<EffectLink> needs, std::vector<std::string> keys,
+                            bool mechanical, void (*build)(Scene&, const std::string&),
+                            void (*check)(const core::CaseFile&, const std::string&),
+                            std::string holds) {
+        Effect e{std::move(name),
+                 std::move(doc),
+                 std::move(room),
+                 std::move(needs),
+                 {},
+                 std::move(keys),
+                 "",
+                 mechanical};
+        e.build_condition = build;
+        e.check_condition = check;
+        e.holds = std::move(holds);
+        add(std::move(e));
+    };
+    const char* const kSetHeat = "a set's heat needs the temperatures";
+    condition("fix", "condition: the set's translations (axes) and rotation held", "mechanics", {},
+              {"condition.*.axes", "condition.*.rotation"}, true, build_fix, check_fix, "motion");
+    condition("velocity", "condition: the set moves at a prescribed velocity (times a ramp)",
+              "mechanics", {},
+              {"condition.*.velocity", "condition.*.ramp_times", "condition.*.ramp_factors"}, true,
+              build_velocity, check_velocity, "motion");
+    condition("force",
+              "condition: a total force on the set (times a ramp), shared equally or by "
+              "area",
+              "mechanics", {},
+              {"condition.*.force", "condition.*.share", "condition.*.ramp_times",
+               "condition.*.ramp_factors"},
+              true, build_force, check_force, "");
+    condition("temperature", "condition: the set held at a temperature from the start", "thermal",
+              {{"conduction", kSetHeat}}, {"condition.*.temperature"}, false,
+              build_held_temperature, check_held_temperature, "temperature");
+    condition("heat_flux", "condition: a flux density over the area the set stands for", "thermal",
+              {{"conduction", kSetHeat}},
+              {"condition.*.flux", "condition.*.area", "condition.*.share"}, false, build_heat_flux,
+              check_heat_flux, "heat");
+    condition("set_convection", "condition: convection h (T_amb - T) over the set's area",
+              "thermal", {{"conduction", kSetHeat}},
+              {"condition.*.h", "condition.*.ambient", "condition.*.area", "condition.*.share"},
+              false, build_set_convection, check_set_convection, "heat");
     return r;
 }
 
@@ -354,9 +400,48 @@ std::vector<std::string> checked_effects(const core::CaseFile& c) {
         if (!find_effect(name))
             c.fail("effects.list",
                    "unknown value \"" + name + "\"; expected one of: " + names_of_all());
+    for (const auto& name : effects)
+        if (find_effect(name)->build_condition)
+            c.fail("effects.list", "'" + name +
+                                       "' is a condition: write it as a [condition.NAME] "
+                                       "table with type = \"" +
+                                       name + "\" and its set");
     std::sort(effects.begin(), effects.end());
     if (std::adjacent_find(effects.begin(), effects.end()) != effects.end())
         c.fail("effects.list", "an effect is listed twice");
+    // The conditions: their types join the effects (once each).
+    std::vector<std::string> sets = c.names("set");
+    for (const char* b :
+         {"bonded", "bottom_zone", "contact_layer", "pressure_surface", "third_body", "top_zone"})
+        sets.push_back(b);
+    std::sort(sets.begin(), sets.end());
+    std::map<std::string, std::vector<std::pair<std::string, const Effect*>>> on_set;
+    for (const std::string& name : c.names("condition")) {
+        const std::string k = "condition." + name + ".";
+        require(c, name, "type", "what it does");
+        require(c, name, "set", "the set it acts on");
+        const Effect* e = find_effect(c.string(k + "type"));
+        const std::string set = c.string(k + "set");
+        if (!std::binary_search(sets.begin(), sets.end(), set)) {
+            std::string list;
+            for (const auto& n : sets)
+                list += (list.empty() ? "" : ", ") + n;
+            c.fail(k + "set", "no set named '" + set + "' (sets: " + list + ")");
+        }
+        for (const auto& [other, o] : on_set[set]) {
+            const bool motion = e->holds == "motion" && o->holds == "motion";
+            const bool heat =
+                (e->holds == "temperature" && !o->holds.empty() && o->holds != "motion") ||
+                (o->holds == "temperature" && !e->holds.empty() && e->holds != "motion");
+            if (motion || heat)
+                c.fail(k + "set", "conditions '" + other + "' (" + o->name + ") and '" + name +
+                                      "' (" + e->name + ") conflict on set '" + set + "'");
+        }
+        on_set[set].emplace_back(name, e);
+        e->check_condition(c, name);
+        if (!listed(effects, e->name)) effects.push_back(e->name);
+    }
+    std::sort(effects.begin(), effects.end());
     for (const Effect& e : effect_registry()) {
         if (!listed(effects, e.name)) continue;
         for (const EffectLink& n : e.needs)

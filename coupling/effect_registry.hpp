@@ -31,6 +31,14 @@ struct Effect {
     void (*build)(Scene&) = nullptr;
     /// Checks of its keys that need no body (before packing), or null.
     void (*check)(const core::CaseFile&, const core::Shape&) = nullptr;
+    /// A condition ([condition.NAME] with type = this name): built once per condition
+    /// on its set, after the listed effects; its keys are condition.NAME.*.
+    void (*build_condition)(Scene&, const std::string& name) = nullptr;
+    void (*check_condition)(const core::CaseFile&, const std::string& name) = nullptr;
+    /// What a condition holds on its set ("motion", "temperature" or "heat"): two
+    /// conditions on one set conflict when both hold motion, or one holds the
+    /// temperature and the other the temperature or heat.
+    std::string holds = "";
 };
 
 /// Every effect, in build order.
@@ -39,8 +47,10 @@ const Effect* find_effect(const std::string& name);
 /// True when any of the effects runs in the mechanical step loop.
 bool any_mechanical(const std::vector<std::string>& effects);
 
-/// Checks a case's effects.list: every name known, none twice, every need met, no
-/// exclusion broken (InputError at effects.list's line). Returns the list sorted.
+/// Checks a case's effects.list and its conditions: every name known, none twice,
+/// every need met, no exclusion broken, each condition's type, set and keys
+/// (InputError at the key's line). Returns the effects sorted, with the conditions'
+/// types among them.
 std::vector<std::string> checked_effects(const core::CaseFile& c);
 
 /// The listed effects' own checks of their keys, and run.t_end > 0 when any is listed.

@@ -162,9 +162,18 @@ void HeatStage::add_convection(const core::CaseFile& c, const core::Body& body) 
                              thermal::exposed_area(body, parts, heated_));
 }
 
+void HeatStage::hold(const std::vector<Index>& set, double kelvin) {
+    network_->set_fixed(set);
+    held_.emplace_back(set, kelvin);
+}
+
 void HeatStage::start(std::span<const unsigned char> broken) {
     if (!broken.empty()) network_->set_broken(broken);
-    make_solver(std::vector<double>(static_cast<size_t>(network_->size()), initial_), 0.0);
+    std::vector<double> t0(static_cast<size_t>(network_->size()), initial_);
+    for (const auto& [set, kelvin] : held_)
+        for (const Index i : set)
+            t0[i] = kelvin;
+    make_solver(std::move(t0), 0.0);
 }
 
 void HeatStage::make_solver(std::vector<double> start, double t0) {

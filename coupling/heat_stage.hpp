@@ -38,6 +38,8 @@ class HeatStage final : public core::StateOwner {
     void add_imposed_flux(const core::CaseFile& c, const core::Body& body);
     void add_convection(const core::CaseFile& c, const core::Body& body);
     void add_source(thermal::HeatSource s) { network_->add_source(std::move(s)); }
+    /// A set held at a temperature (K) from the start.
+    void hold(const std::vector<Index>& set, double kelvin);
     bool contact_conduction = false;
 
     /// Once the sources are in: the solver at the initial temperature. broken: the
@@ -78,7 +80,8 @@ class HeatStage final : public core::StateOwner {
     bool explicit_ = false;
     double initial_ = 293.15;   ///< K
     std::vector<Index> heated_; ///< elements receiving the imposed flux
-    double heated_area_ = 0.0;  ///< m2
+    std::vector<std::pair<std::vector<Index>, double>> held_; ///< sets and their K
+    double heated_area_ = 0.0;                                ///< m2
     double energy_in_ = 0.0, peak_ = 0.0, wall_s_ = 0.0;
     Index conducting_max_ = 0;
     void make_solver(std::vector<double> start, double t0);

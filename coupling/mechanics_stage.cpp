@@ -43,7 +43,13 @@ void MechanicsStage::finish(const core::CaseFile& c, const core::Body& body) {
         std::cerr << "abrade: warning: time step " << dt << " s is above the critical estimate "
                   << crit.dt << " s (element " << crit.element << ")\n";
     n_steps = static_cast<long>(std::ceil(c.real("run.t_end") / dt - 1e-9));
-    watch.emplace(total_load, body.report.mean_radius, dt, crit);
+    double loads = total_load;
+    for (const SetForce& f : set_forces)
+        loads += f.largest();
+    watch.emplace(loads, body.report.mean_radius, dt, crit);
+    for (const PrescribedVelocity& v : velocities)
+        v.hold(s);
+    if (!set_forces.empty()) constant_load_ = load;
     escape.emplace(s.x, c.real("run.escape_distance"));
     if (const char* nan = std::getenv("ABRADE_TEST_INJECT_NAN")) inject_nan_step_ = std::atol(nan);
 }
@@ -57,15 +63,44 @@ void MechanicsStage::forces(const std::vector<unsigned char>& third) {
     }
     if (beams) beams->add_forces(s);
     contacts->add_forces(s, third, beams.get());
+    if (!damped.empty()) damping_energy_ -= dt * damp();
+}
+
+void MechanicsStage::update_load(double t) {
+    if (set_forces.empty()) return;
+    load = constant_load_;
+    for (const SetForce& f : set_forces)
+        f.add(load, t);
+}
+
+double MechanicsStage::damp() {
+    double power = 0.0;
+    auto sign = [](double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; };
+    for (const Index i : damped) {
+        Vec3 df = -viscous_damping * s.mass[i] * s.v[i];
+        Vec3 dm = -viscous_damping * s.inertia[i] * s.w[i];
+        for (int a = 0; a < 3; ++a) {
+            df[a] -= local_damping * std::abs(s.f[i][a]) * sign(s.v[i][a]);
+            dm[a] -= local_damping * std::abs(s.torque[i][a]) * sign(s.w[i][a]);
+        }
+        s.f[i] += df;
+        s.torque[i] += dm;
+        power += df.dot(s.v[i]) + dm.dot(s.w[i]);
+    }
+    return power;
 }
 
 void MechanicsStage::start(const std::vector<unsigned char>& third) {
     watch->set_stored_at_start(contacts->elastic_energy(s, beams.get()));
+    update_load(0.0);
     forces(third);
 }
 
-void MechanicsStage::step(long step, double, const std::vector<unsigned char>& third) {
+void MechanicsStage::step(long step, double t, const std::vector<unsigned char>& third) {
     const IntegratorSettings settings{dt, 0.0};
+    for (const PrescribedVelocity& v : velocities)
+        v.apply(s, t - 0.5 * dt);
+    update_load(t);
     kick_drift(s, settings);
     forces(third);
     if (step == inject_nan_step_) s.f[s.size() / 2].x() = std::numeric_limits<double>::quiet_NaN();
@@ -73,8 +108,21 @@ void MechanicsStage::step(long step, double, const std::vector<unsigned char>& t
 }
 
 void MechanicsStage::after_step(long step, double t) {
-    watch->check(step, t, step % 10 == 0 || step == n_steps, s, load, beams.get());
+    double moving = 0.0; // what the prescribed velocities put in
+    for (const PrescribedVelocity& v : velocities)
+        moving += v.power(s);
+    watch->check(step, t, step % 10 == 0 || step == n_steps, s, load, beams.get(), moving);
     escape->apply(s);
+}
+
+void MechanicsStage::save(core::StateWriter& out) const {
+    s.save(out);
+    if (!damped.empty()) out.real("damping_energy", damping_energy_);
+}
+
+void MechanicsStage::restore(const core::StateReader& in) {
+    s.restore(in);
+    if (!damped.empty()) damping_energy_ = in.real("damping_energy");
 }
 
 std::vector<core::StateOwner*> MechanicsStage::owners() {
@@ -96,6 +144,7 @@ void MechanicsStage::add_measures(nlohmann::json& m) const {
     m["micro_density_kg_m3"] = rho_mu;
     m["load_N"] = total_load;
     m["contact_rebuilds"] = contacts->rebuilds();
+    if (!damped.empty()) m["damping_energy_J"] = damping_energy_;
 }
 
 } // namespace abrade::coupling

@@ -10,6 +10,7 @@
 #include "mechanics/cohesive_beams.hpp"
 #include "mechanics/energy_watch.hpp"
 #include "mechanics/escape_guard.hpp"
+#include "mechanics/set_loads.hpp"
 #include "mechanics/time_step.hpp"
 #include "mechanics/wear_contacts.hpp"
 
@@ -29,8 +30,13 @@ class MechanicsStage final : public core::StateOwner {
     std::unique_ptr<mechanics::CohesiveBeams> beams;
     mechanics::ContactParams contact;
     mechanics::ContactLaws laws;
-    std::vector<Vec3> load; ///< N per element, constant
+    std::vector<Vec3> load; ///< N per element (the constant part, plus set forces now)
     double total_load = 0.0;
+    std::vector<mechanics::PrescribedVelocity> velocities;
+    std::vector<mechanics::SetForce> set_forces;
+    /// Damping ([damping]): local (Cundall) and viscous, on these elements (empty: none).
+    double local_damping = 0.0, viscous_damping = 0.0;
+    std::vector<Index> damped;
 
     /// After the effects: contacts, critical and chosen time step, guards.
     void finish(const core::CaseFile& c, const core::Body& body);
@@ -52,14 +58,20 @@ class MechanicsStage final : public core::StateOwner {
     /// The owners of mechanical state, in restore order (this one holds the elements).
     std::vector<core::StateOwner*> owners();
     std::string state_group() const override { return "elements"; }
-    void save(core::StateWriter& out) const override { s.save(out); }
-    void restore(const core::StateReader& in) override { s.restore(in); }
+    void save(core::StateWriter& out) const override;
+    void restore(const core::StateReader& in) override;
     /// dt, critical step, density, load, rebuilds, escapes, energy at the start.
     void add_measures(nlohmann::json& m) const;
 
   private:
     void forces(const std::vector<unsigned char>& third);
-    long inject_nan_step_ = -1; ///< test hook ABRADE_TEST_INJECT_NAN=STEP
+    /// The set forces at time t on top of the constant load.
+    void update_load(double t);
+    /// Takes the damping forces out of s.f and s.torque; returns their power (W, <= 0).
+    double damp();
+    std::vector<Vec3> constant_load_;
+    double damping_energy_ = 0.0; ///< J taken out by damping so far
+    long inject_nan_step_ = -1;   ///< test hook ABRADE_TEST_INJECT_NAN=STEP
 };
 
 } // namespace abrade::coupling

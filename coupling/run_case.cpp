@@ -2,6 +2,7 @@
 
 #include "core/body_builder.hpp"
 #include "core/case_file.hpp"
+#include "core/case_sets.hpp"
 #include "core/errors.hpp"
 #include "core/field_registry.hpp"
 #include "core/progress.hpp"
@@ -73,6 +74,8 @@ Prepared prepare(const RunOptions& o) {
     const std::vector<std::string> effects = checked_effects(c);
     check_effect_keys(c, p.shape, effects);
     check_thermal_keys(c, p.shape);
+    core::check_case_sets(c, {"bonded", "bottom_zone", "contact_layer", "pressure_surface",
+                              "third_body", "top_zone"});
     const std::vector<double> slide = c.reals("workpiece.sliding_direction");
     if (slide.size() != 3 || std::abs(slide[2]) > 0 ||
         slide[0] * slide[0] + slide[1] * slide[1] == 0)
@@ -132,9 +135,15 @@ RunResult run_case(const RunOptions& options) {
     core::make_sets(c, body);
     check_thermal_sets(c, body);
 
+    // The body file keeps the body as packed (the scene moves it onto the workpiece).
+    if (!body_path.empty() && body_source == "packed") viz::save_body(body, body_path);
+    // The scene is built before the results directory is written: its builders check
+    // what needs the body (the sets of conditions and measures, heated regions).
+    std::unique_ptr<Scene> scene;
+    if (!prep.effects.empty()) scene = build_scene(c, body, prep.effects);
+
     // Validation is over: from here on the results directory is written.
     fs::create_directories(prep.out);
-    if (!body_path.empty() && body_source == "packed") viz::save_body(body, body_path);
 
     nlohmann::json stage_s = nlohmann::json::object();
     nlohmann::json measures = nlohmann::json::object();
@@ -161,7 +170,6 @@ RunResult run_case(const RunOptions& options) {
                 viz::ResultsFile(prep.out / "results.h5", body).write_step(0, 0.0, 0.0, none);
             measures["steps"] = 0;
         } else {
-            const std::unique_ptr<Scene> scene = build_scene(c, body, prep.effects);
             SceneIo io;
             io.out = prep.out;
             io.vtk = c.boolean("output.vtk");

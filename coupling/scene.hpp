@@ -10,6 +10,7 @@
 #include "coupling/heat_stage.hpp"
 #include "coupling/mechanics_stage.hpp"
 #include "coupling/scene_output.hpp"
+#include "coupling/set_measures.hpp"
 #include "coupling/wear_measures.hpp"
 #include "mechanics/workpiece.hpp"
 
@@ -36,6 +37,8 @@ struct Scene {
     std::optional<WearMeasures> wear;   ///< with the mechanics
     std::optional<HeatStage> heat;      ///< conduction
     BeamTemperature beam_temperature;
+    std::optional<SetMeasures> measures;        ///< [measure.NAME], when the case has any
+    std::vector<Vec3> start_positions;          ///< for the measured displacements
     bool failure = false;                       ///< beams break
     std::vector<unsigned char> breakable_beams; ///< two_zone: only these may break
     long interval = 1;                          ///< mechanical steps per thermal interval

@@ -87,6 +87,10 @@ void publish(Scene& s) {
         const auto heat_cols = HeatStage::columns(!s.mech);
         cols.insert(cols.end(), heat_cols.begin(), heat_cols.end());
     }
+    if (s.measures) {
+        const auto set_cols = s.measures->columns();
+        cols.insert(cols.end(), set_cols.begin(), set_cols.end());
+    }
     s.output.series = core::SeriesTable(std::move(cols));
 }
 
@@ -111,7 +115,21 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
         s.mech.emplace(c, body);
     }
     for (const Effect& e : effect_registry())
-        if (std::binary_search(effects.begin(), effects.end(), e.name)) e.build(s);
+        if (e.build && std::binary_search(effects.begin(), effects.end(), e.name)) e.build(s);
+    for (const std::string& name : c.names("condition"))
+        find_effect(c.string("condition." + name + ".type"))->build_condition(s, name);
+    if (s.mech && (c.real("damping.local") > 0 || c.real("damping.viscous") > 0)) {
+        const std::string set = c.string("damping.set");
+        if (!set.empty() && !body.sets.has(set))
+            c.fail("damping.set", "this body has no set '" + set + "'");
+        s.mech->local_damping = c.real("damping.local");
+        s.mech->viscous_damping = c.real("damping.viscous");
+        if (set.empty())
+            for (Index i = 0; i < body.elements.size(); ++i)
+                s.mech->damped.push_back(i);
+        else
+            s.mech->damped = body.sets.get(set);
+    }
     if (s.mech) {
         s.mech->finish(c, body);
         s.wear.emplace(body, s.mech->beams.get());
@@ -128,6 +146,10 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
         static const std::vector<unsigned char> none;
         s.heat->start(s.broken() ? std::span<const unsigned char>(*s.broken())
                                  : std::span<const unsigned char>(none));
+    }
+    if (!c.names("measure").empty()) {
+        s.measures.emplace(c, body, s.mech.has_value(), s.heat.has_value());
+        s.start_positions = body.elements.position;
     }
     publish(s);
     s.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

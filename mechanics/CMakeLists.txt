@@ -3,6 +3,7 @@ add_library(abrade_mechanics
   element_state.cpp
   energy_watch.cpp
   escape_guard.cpp
+  set_loads.cpp
   integrator.cpp
   wear_contacts.cpp
   tensile_calibration.cpp

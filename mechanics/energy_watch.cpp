@@ -8,7 +8,8 @@
 namespace abrade::mechanics {
 
 void EnergyWatch::check(long step, double t, bool check_energy, const ElementState& s,
-                        const std::vector<Vec3>& load, const CohesiveBeams* beams) {
+                        const std::vector<Vec3>& load, const CohesiveBeams* beams,
+                        double other_power) {
     auto fail_if = [&](bool bad, const char* field, Index i, const Vec3& value) {
         if (!bad) return;
         std::ostringstream os;
@@ -26,7 +27,7 @@ void EnergyWatch::check(long step, double t, bool check_energy, const ElementSta
         fail_if(!s.w[i].allFinite(), "angular velocity", i, s.w[i]);
         load_power += load[i].dot(s.v[i]);
     }
-    work_ += dt_ * std::abs(load_power);
+    work_ += dt_ * (std::abs(load_power) + other_power);
     if (!check_energy) return;
     const double ke = s.kinetic_energy();
     Index worst = 0;

@@ -20,8 +20,9 @@ class EnergyWatch final : public core::StateOwner {
     void set_stored_at_start(double e) { stored0_ = e; }
     double stored_at_start() const { return stored0_; }
     /// After the step's second kick; `check_energy` on every tenth step and the last.
+    /// other_power: W put in by other means than the loads (prescribed motion).
     void check(long step, double t, bool check_energy, const ElementState& s,
-               const std::vector<Vec3>& load, const CohesiveBeams* beams);
+               const std::vector<Vec3>& load, const CohesiveBeams* beams, double other_power = 0.0);
 
     std::string state_group() const override { return "energy"; }
     void save(core::StateWriter& out) const override;

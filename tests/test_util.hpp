@@ -43,6 +43,24 @@ inline std::string read_file(const std::filesystem::path& p) {
     return os.str();
 }
 
+/// A column of a series.csv by its header name (empty when absent).
+inline std::vector<double> csv_column(const std::filesystem::path& file, const std::string& name) {
+    std::istringstream in(read_file(file));
+    std::string line, cell;
+    std::getline(in, line);
+    std::istringstream header(line);
+    int index = -1;
+    for (int c = 0; std::getline(header, cell, ','); ++c)
+        if (cell == name) index = c;
+    std::vector<double> out;
+    while (std::getline(in, line)) {
+        std::istringstream row(line);
+        for (int c = 0; std::getline(row, cell, ','); ++c)
+            if (c == index) out.push_back(std::stod(cell));
+    }
+    return out;
+}
+
 inline void write_file(const std::filesystem::path& p, const std::string& text) {
     std::filesystem::create_directories(p.parent_path());
     std::ofstream(p) << text;

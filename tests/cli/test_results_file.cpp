@@ -27,23 +27,6 @@ double sum(const std::vector<int>& v) {
 }
 
 // Column of series.csv by name.
-std::vector<double> csv_column(const fs::path& file, const std::string& name) {
-    std::istringstream in(read_file(file));
-    std::string line, cell;
-    std::getline(in, line);
-    std::istringstream header(line);
-    int index = -1;
-    for (int c = 0; std::getline(header, cell, ','); ++c)
-        if (cell == name) index = c;
-    std::vector<double> out;
-    while (std::getline(in, line)) {
-        std::istringstream row(line);
-        for (int c = 0; std::getline(row, cell, ','); ++c)
-            if (c == index) out.push_back(std::stod(cell));
-    }
-    return out;
-}
-
 } // namespace
 
 TEST(ResultsFile, CoupledRunReadsBackAgainstItsSummary) {

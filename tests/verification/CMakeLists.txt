@@ -8,3 +8,6 @@ if(NOT ABRADE_SANITIZE)
   abrade_test(verification_heat_bars verification SOURCES test_thermal_calibration.cpp
               LIBS abrade_thermal)
 endif()
+abrade_test(verification_case_scenes verification SOURCES test_case_scenes.cpp
+            LIBS abrade_core abrade_mechanics)
+add_dependencies(verification_case_scenes abrade)

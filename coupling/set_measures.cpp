@@ -1,0 +1,86 @@
+#include "coupling/set_measures.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace abrade::coupling {
+
+namespace {
+const char* const kAxes[] = {"x", "y", "z"};
+const char* unit_of(const std::string& q) {
+    return q == "displacement" ? "m" : q == "velocity" ? "m/s" : q == "force" ? "N" : "K";
+}
+} // namespace
+
+SetMeasures::SetMeasures(const core::CaseFile& c, const core::Body& body, bool has_mechanics,
+                         bool has_heat) {
+    for (const std::string& name : c.names("measure")) {
+        const std::string k = "measure." + name + ".";
+        if (!c.has(k + "set")) c.fail(k + "quantities", "measure '" + name + "' needs a set");
+        const std::string set = c.string(k + "set");
+        if (!body.sets.has(set)) c.fail(k + "set", "this body has no set '" + set + "'");
+        if (body.sets.get(set).empty()) c.fail(k + "set", "set '" + set + "' is empty");
+        const auto q = c.strings(k + "quantities");
+        for (const auto& x : q) {
+            const bool heat = x == "temperature";
+            if (heat ? !has_heat : !has_mechanics)
+                c.fail(k + "quantities", "the scene computes no " + x +
+                                             (heat ? " (no conduction)" : " (no mechanics)"));
+        }
+        measures_.push_back({name, body.sets.get(set), q});
+    }
+}
+
+std::vector<core::SeriesColumn> SetMeasures::columns() const {
+    std::vector<core::SeriesColumn> out;
+    for (const Measure& m : measures_)
+        for (const std::string& q : m.quantities) {
+            const std::string base = m.name + "." + q;
+            if (q == "temperature") {
+                for (const char* stat : {"mean", "min", "max"})
+                    out.push_back(
+                        {base + "_" + stat, "K", base + "_" + stat + "_C", 1.0, -kZeroCelsius});
+                continue;
+            }
+            for (const char* a : kAxes)
+                for (const char* stat : {"mean", "min", "max", "sum"}) {
+                    if (std::string(stat) == "sum" && q != "force") continue;
+                    const std::string n = base + "_" + a + "_" + stat;
+                    out.push_back({n, unit_of(q), n});
+                }
+        }
+    return out;
+}
+
+void SetMeasures::add_row(std::vector<double>& row, const mechanics::ElementState* s,
+                          const std::vector<Vec3>& x0, const std::vector<double>* temp) const {
+    for (const Measure& m : measures_)
+        for (const std::string& q : m.quantities) {
+            if (q == "temperature") {
+                double sum = 0.0, lo = kInf, hi = -kInf;
+                for (const Index i : m.set) {
+                    const double t = (*temp)[i];
+                    sum += t;
+                    lo = std::min(lo, t);
+                    hi = std::max(hi, t);
+                }
+                row.insert(row.end(), {sum / static_cast<double>(m.set.size()), lo, hi});
+                continue;
+            }
+            for (int a = 0; a < 3; ++a) {
+                double sum = 0.0, lo = kInf, hi = -kInf;
+                for (const Index i : m.set) {
+                    const double v = q == "displacement" ? s->x[i][a] - x0[i][a]
+                                     : q == "velocity"   ? s->v[i][a]
+                                                         : s->f[i][a];
+                    sum += v;
+                    lo = std::min(lo, v);
+                    hi = std::max(hi, v);
+                }
+                row.insert(row.end(), {sum / static_cast<double>(m.set.size()), lo, hi});
+                if (q == "force") row.push_back(sum);
+            }
+        }
+}
+
+} // namespace abrade::coupling

@@ -1,0 +1,36 @@
+#pragma once
+// Series of a set from the case file ([measure.NAME]): the displacement from the
+// start, the velocity and the force of its elements (mean, min and max of each
+// component; force also its sum, the set's resultant) and its temperature (mean,
+// min, max), one column each (NAME.quantity_axis_stat), in series.csv and
+// results.h5.
+#include "core/body.hpp"
+#include "core/case_file.hpp"
+#include "core/series_table.hpp"
+#include "mechanics/element_state.hpp"
+
+#include <vector>
+
+namespace abrade::coupling {
+
+class SetMeasures {
+  public:
+    /// has_mechanics, has_heat: what the scene computes; a quantity it does not is
+    /// refused at the measure's line.
+    SetMeasures(const core::CaseFile& c, const core::Body& body, bool has_mechanics, bool has_heat);
+    std::vector<core::SeriesColumn> columns() const;
+    /// x0: positions at the start; s, temperature: null when the scene has none.
+    void add_row(std::vector<double>& row, const mechanics::ElementState* s,
+                 const std::vector<Vec3>& x0, const std::vector<double>* temperature) const;
+    bool empty() const { return measures_.empty(); }
+
+  private:
+    struct Measure {
+        std::string name;
+        std::vector<Index> set;
+        std::vector<std::string> quantities;
+    };
+    std::vector<Measure> measures_;
+};
+
+} // namespace abrade::coupling
