@@ -155,9 +155,11 @@ std::vector<KeySpec> make_keys() {
     // [measure.NAME]: series of a set
     add("measure.*.set", T::String, "-", "", "The set measured.");
     add("measure.*.quantities", T::StringList, "-", "[\"displacement\"]",
-        "Series of the set's mean, min and max (force also its sum) per component, and of its "
-        "temperature: columns NAME.quantity_axis_stat in series.csv and results.h5.")
-        .choices = {"displacement", "force", "temperature", "velocity"};
+        "Series of the set's mean, min and max (force also its sum) per component, of its "
+        "temperature, its temperature gradient along z (least squares) and the heat conducted "
+        "into it (W): columns NAME.quantity_axis_stat in series.csv and results.h5.")
+        .choices = {"displacement",         "force",   "heat_flow", "temperature",
+                    "temperature_gradient", "velocity"};
 
     // [effects]
     add("effects.list", T::StringList, "-", "[]",

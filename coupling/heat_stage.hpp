@@ -56,6 +56,9 @@ class HeatStage final : public core::StateOwner {
     void reinit() { solver_->reinit(); }
 
     const std::vector<double>& temperatures() const { return solver_->temperatures(); }
+    double heat_into(const std::vector<Index>& set) const {
+        return network_->conduction_into(temperatures().data(), set);
+    }
     thermal::TemperatureSolver& solver() { return *solver_; }
     double initial() const { return initial_; }
     double wall_s() const { return wall_s_; }

@@ -53,7 +53,8 @@ void output(Scene& s, double t) {
     if (s.heat) s.heat->add_row(row, s.body, s.broken(), !s.mech);
     if (s.measures)
         s.measures->add_row(row, s.mech ? &s.mech->s : nullptr, s.start_positions,
-                            s.heat ? &s.heat->temperatures() : nullptr);
+                            s.heat ? &s.heat->temperatures() : nullptr,
+                            [&s](const std::vector<Index>& set) { return s.heat->heat_into(set); });
     // The force kernel keeps no stresses; the published beam fields ask for them.
     if (s.mech && s.mech->beams && s.output.writes_fields())
         s.mech->beams->update_stress(s.mech->s);

@@ -10,6 +10,9 @@ const char* const kAxes[] = {"x", "y", "z"};
 const char* unit_of(const std::string& q) {
     return q == "displacement" ? "m" : q == "velocity" ? "m/s" : q == "force" ? "N" : "K";
 }
+bool thermal(const std::string& q) {
+    return q == "temperature" || q == "temperature_gradient" || q == "heat_flow";
+}
 } // namespace
 
 SetMeasures::SetMeasures(const core::CaseFile& c, const core::Body& body, bool has_mechanics,
@@ -22,7 +25,7 @@ SetMeasures::SetMeasures(const core::CaseFile& c, const core::Body& body, bool h
         if (body.sets.get(set).empty()) c.fail(k + "set", "set '" + set + "' is empty");
         const auto q = c.strings(k + "quantities");
         for (const auto& x : q) {
-            const bool heat = x == "temperature";
+            const bool heat = thermal(x);
             if (heat ? !has_heat : !has_mechanics)
                 c.fail(k + "quantities", "the scene computes no " + x +
                                              (heat ? " (no conduction)" : " (no mechanics)"));
@@ -36,6 +39,11 @@ std::vector<core::SeriesColumn> SetMeasures::columns() const {
     for (const Measure& m : measures_)
         for (const std::string& q : m.quantities) {
             const std::string base = m.name + "." + q;
+            if (q == "temperature_gradient" || q == "heat_flow") {
+                const bool g = q == "temperature_gradient";
+                out.push_back({g ? base + "_z" : base, g ? "K/m" : "W", g ? base + "_z" : base});
+                continue;
+            }
             if (q == "temperature") {
                 for (const char* stat : {"mean", "min", "max"})
                     out.push_back(
@@ -53,9 +61,28 @@ std::vector<core::SeriesColumn> SetMeasures::columns() const {
 }
 
 void SetMeasures::add_row(std::vector<double>& row, const mechanics::ElementState* s,
-                          const std::vector<Vec3>& x0, const std::vector<double>* temp) const {
+                          const std::vector<Vec3>& x0, const std::vector<double>* temp,
+                          const HeatInto& heat_into) const {
     for (const Measure& m : measures_)
         for (const std::string& q : m.quantities) {
+            if (q == "heat_flow") {
+                row.push_back(heat_into(m.set));
+                continue;
+            }
+            if (q == "temperature_gradient") {
+                double n = 0, sz = 0, st = 0, szz = 0, szt = 0;
+                for (const Index i : m.set) {
+                    const double z = x0[i].z(), t = (*temp)[i];
+                    n += 1;
+                    sz += z;
+                    st += t;
+                    szz += z * z;
+                    szt += z * t;
+                }
+                const double den = n * szz - sz * sz;
+                row.push_back(den != 0 ? (n * szt - sz * st) / den : 0.0);
+                continue;
+            }
             if (q == "temperature") {
                 double sum = 0.0, lo = kInf, hi = -kInf;
                 for (const Index i : m.set) {

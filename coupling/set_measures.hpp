@@ -2,13 +2,15 @@
 // Series of a set from the case file ([measure.NAME]): the displacement from the
 // start, the velocity and the force of its elements (mean, min and max of each
 // component; force also its sum, the set's resultant) and its temperature (mean,
-// min, max), one column each (NAME.quantity_axis_stat), in series.csv and
-// results.h5.
+// min, max), its temperature gradient along z (least squares over the set, start
+// positions) and the heat conducted into it (a held set's exchange, W), one column
+// each (NAME.quantity_axis_stat), in series.csv and results.h5.
 #include "core/body.hpp"
 #include "core/case_file.hpp"
 #include "core/series_table.hpp"
 #include "mechanics/element_state.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace abrade::coupling {
@@ -20,8 +22,11 @@ class SetMeasures {
     SetMeasures(const core::CaseFile& c, const core::Body& body, bool has_mechanics, bool has_heat);
     std::vector<core::SeriesColumn> columns() const;
     /// x0: positions at the start; s, temperature: null when the scene has none.
+    /// heat_into: the power conducted into a set (null without heat).
+    using HeatInto = std::function<double(const std::vector<Index>&)>;
     void add_row(std::vector<double>& row, const mechanics::ElementState* s,
-                 const std::vector<Vec3>& x0, const std::vector<double>* temperature) const;
+                 const std::vector<Vec3>& x0, const std::vector<double>* temperature,
+                 const HeatInto& heat_into) const;
     bool empty() const { return measures_.empty(); }
 
   private:

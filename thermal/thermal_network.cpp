@@ -181,6 +181,28 @@ double ThermalNetwork::enthalpy(const double* t, double reference) const {
     return sum;
 }
 
+double ThermalNetwork::conduction_into(const double* t, const std::vector<Index>& set) const {
+    std::vector<unsigned char> in(static_cast<size_t>(size()), 0);
+    for (const Index e : set)
+        in[e] = 1;
+    const PropertyTable& k_of_t = material_.conductivity;
+    double q = 0.0;
+    for (const Index e : set) {
+        for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
+            const Index k = inc_.beam[p];
+            const Index other = i_[k] == e ? j_[k] : i_[k];
+            if (in[other] || (!broken_.empty() && broken_[k])) continue;
+            q += geometry_[k] * (k_of_t.antiderivative(t[other]) - k_of_t.antiderivative(t[e]));
+        }
+        if (!c_offset_.empty())
+            for (Index p = c_offset_[e]; p < c_offset_[e + 1]; ++p)
+                if (!in[c_other_[p]])
+                    q += c_width_[p] *
+                         (k_of_t.antiderivative(t[c_other_[p]]) - k_of_t.antiderivative(t[e]));
+    }
+    return q;
+}
+
 double ThermalNetwork::boundary_power(const double* t) const {
     double p = 0.0;
     for (Index e = 0; e < size(); ++e) {

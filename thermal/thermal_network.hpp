@@ -79,6 +79,9 @@ class ThermalNetwork {
     double explicit_limit(const double* temperature) const;
     /// Heat stored above the reference temperature: sum V_i rho int_ref^T c_p.
     double enthalpy(const double* temperature, double reference) const;
+    /// Net power conducted into the elements of `set` (sorted) from the others through
+    /// the intact beams and the conducting contacts (W; a held set's heat exchange).
+    double conduction_into(const double* temperature, const std::vector<Index>& set) const;
     /// Net power entering through the sources and sinks (W).
     double boundary_power(const double* temperature) const;
 

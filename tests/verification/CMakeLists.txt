@@ -9,5 +9,5 @@ if(NOT ABRADE_SANITIZE)
               LIBS abrade_thermal)
 endif()
 abrade_test(verification_case_scenes verification SOURCES test_case_scenes.cpp
-            LIBS abrade_core abrade_mechanics)
+            LIBS abrade_core abrade_mechanics abrade_thermal)
 add_dependencies(verification_case_scenes abrade)

@@ -9,6 +9,7 @@
 #include "core/types.hpp"
 #include "mechanics/tensile_calibration.hpp"
 #include "tests/test_util.hpp"
+#include "thermal/conduction_calibration.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -181,4 +182,34 @@ results_h5 = false
     const auto s = nlohmann::json::parse(read_file(dir / "out/summary.json"));
     EXPECT_GT(s["damping_energy_J"].get<double>(), 0.0);
     EXPECT_EQ(s["status"], "completed");
+}
+
+// The conduction calibration's bar written as a case: its conductivity within 0.5 %
+// of the virtual conduction test on the same bar. The case is the calibration's bulk
+// bar (7,989 elements, 0.000 % measured, docs/validation.md: 100 s each way); the
+// test runs a thinner bar of the same length (1,409 elements), the same check.
+TEST(CaseScenes, HeatBarReproducesTheConductionTest) {
+    const fs::path file = source_dir() / "cases/verification/heat_bar.toml";
+    const fs::path out = temp_dir("heat_bar");
+    const std::string thin =
+        " --set 'body.size=[42e-6, 42e-6, 150e-6]' --set body.element_count=1409";
+    const auto r = run_abrade("run " + file.string() + " -q -o " + out.string() + thin);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const double q = last(out / "series.csv", "cold_face.heat_flow");
+    const double gradient = last(out / "series.csv", "middle.temperature_gradient_z");
+    const core::CaseFile c =
+        core::CaseFile::load(file, {"body.size=[42e-6, 42e-6, 150e-6]", "body.element_count=1409"});
+    const auto size = c.reals("body.size");
+    const double k_case = q / (size[0] * size[1] * -gradient);
+
+    const core::Body bar = core::pack(core::packing_params(c));
+    thermal::Material m;
+    m.conductivity = thermal::PropertyTable({293.15}, {c.reals("material.conductivity")[0]});
+    m.heat_capacity = thermal::PropertyTable({293.15}, {c.reals("material.heat_capacity")[0]});
+    m.density = c.real("material.density");
+    const double k_test =
+        thermal::virtual_conduction_test(bar, m, c.real("thermal.radius_ratio")).conductivity;
+    std::printf("heat bar: K %.3f W/mK from the case, %.3f from the conduction test (%+.3f %%)\n",
+                k_case, k_test, 100 * (k_case / k_test - 1));
+    EXPECT_NEAR(k_case, k_test, 0.005 * k_test);
 }
