@@ -8,6 +8,13 @@ if(NOT ABRADE_SANITIZE)
   abrade_test(verification_heat_bars verification SOURCES test_thermal_calibration.cpp
               LIBS abrade_thermal)
 endif()
-abrade_test(verification_case_scenes verification SOURCES test_case_scenes.cpp
-            LIBS abrade_core abrade_mechanics abrade_thermal)
-add_dependencies(verification_case_scenes abrade)
+# Case-file scenes: the cantilever, the held sphere and the bulk of the heat bar take
+# minutes under the sanitizers, so that build runs only the small condition test.
+if(NOT ABRADE_SANITIZE)
+  abrade_test(verification_case_scenes verification SOURCES test_case_scenes.cpp
+              LIBS abrade_core abrade_mechanics abrade_thermal)
+  add_dependencies(verification_case_scenes abrade)
+endif()
+abrade_test(verification_case_conditions verification SOURCES test_case_conditions.cpp
+            LIBS nlohmann_json::nlohmann_json)
+add_dependencies(verification_case_conditions abrade)
