@@ -115,9 +115,8 @@ std::vector<KeySpec> make_keys() {
 
     // [condition.NAME]: boundary conditions and loads on a set
     add("condition.*.type", T::String, "-", "",
-        "fix (axes, rotation), velocity (prescribed), force (total, shared), temperature "
-        "(held), heat_flux, set_convection: each an effect of the registry (`abrade effects`).")
-        .choices = {"fix", "force", "heat_flux", "set_convection", "temperature", "velocity"};
+        "What the condition does: one of the registry's condition effects (`abrade effects`, "
+        "docs/effects.md), which also lists the keys each reads.");
     add("condition.*.set", T::String, "-", "", "The set it acts on.");
     add("condition.*.axes", T::StringList, "-", "[]", "fix: translations held.").choices = {
         "x", "y", "z"};

@@ -1,4 +1,5 @@
-add_library(abrade_coupling beam_temperature.cpp checkpoint.cpp effect_registry.cpp fit_key.cpp heat_stage.cpp
+add_library(abrade_coupling beam_temperature.cpp checkpoint.cpp effect_builders.cpp effect_docs.cpp
+                            effect_registry.cpp fit_key.cpp heat_stage.cpp
                             mechanics_stage.cpp run_case.cpp scene_builder.cpp scene_loop.cpp
                             scene_output.cpp set_conditions.cpp set_measures.cpp
                             wear_measures.cpp)

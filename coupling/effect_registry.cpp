@@ -1,5 +1,6 @@
 #include "coupling/effect_registry.hpp"
 
+#include "coupling/effect_builders.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/set_conditions.hpp"
 
@@ -11,97 +12,6 @@
 namespace abrade::coupling {
 
 namespace {
-
-using namespace mechanics;
-
-// The builders: each adds its effect to the scene's parts (scene.hpp).
-void build_beams(Scene& s) {
-    const auto& c = s.c;
-    s.mech->beams = std::make_unique<CohesiveBeams>(s.body.beams, s.body.elements,
-                                                    BeamSection{c.real("micro.radius_ratio"),
-                                                                c.real("micro.youngs_modulus"),
-                                                                c.real("micro.poisson")});
-}
-
-// Two-zone: a beam is in the bottom zone when both its ends are; it takes the hot
-// E_mu, and only bottom-zone beams break.
-void build_two_zone(Scene& s) {
-    CohesiveBeams& b = *s.mech->beams;
-    std::vector<unsigned char> bottom(static_cast<size_t>(s.body.elements.size()), 0);
-    for (const Index i : s.body.sets.get("bottom_zone"))
-        bottom[i] = 1;
-    s.breakable_beams.assign(static_cast<size_t>(b.size()), 0);
-    for (Index k = 0; k < b.size(); ++k) {
-        if (!bottom[b.first()[k]] || !bottom[b.second()[k]]) continue;
-        b.set_youngs_modulus(k, s.c.real("micro.youngs_modulus_hot"));
-        s.breakable_beams[k] = 1;
-    }
-}
-
-void build_failure(Scene& s) {
-    CohesiveBeams& b = *s.mech->beams;
-    const double strength = s.c.real("micro.failure_constant") * s.c.real("micro.failure_stress");
-    for (Index k = 0; k < b.size(); ++k)
-        if (s.breakable_beams.empty() || s.breakable_beams[k]) b.set_strength(k, strength);
-    s.failure = true;
-}
-
-void build_plane_contact(Scene& s) {
-    s.mech->laws.plane = PlaneContact{s.workpiece};
-}
-void build_friction(Scene& s) {
-    s.mech->laws.friction = TangentialFriction(s.mech->contact, s.workpiece);
-}
-void build_pair_contact(Scene& s) {
-    s.mech->laws.pairs = PairContact(s.mech->contact);
-}
-void build_adhesion(Scene& s) {
-    s.mech->laws.adhesion = Adhesion(s.mech->contact);
-}
-
-// The load on the pressure surface, shared equally; those elements are held in x, y
-// and rotation (the rigid wheel).
-void build_load(Scene& s) {
-    MechanicsStage& m = *s.mech;
-    const auto& ps = s.body.sets.get("pressure_surface");
-    const double r_ps = s.c.real_if("load.pressure_radius").value_or(s.body.shape.top_radius());
-    m.total_load = s.c.real("load.pressure") * kPi * r_ps * r_ps;
-    for (const Index i : ps) {
-        m.load[i] = Vec3(0, 0, -m.total_load / static_cast<double>(ps.size()));
-        m.s.fixed[i] = FixX | FixY | FixRotation;
-    }
-}
-
-void build_conduction(Scene& s) {
-    s.heat.emplace(s.c, s.body);
-}
-void build_flux(Scene& s) {
-    s.heat->add_imposed_flux(s.c, s.body);
-}
-void build_convection(Scene& s) {
-    s.heat->add_convection(s.c, s.body);
-}
-void build_contact_flux(Scene& s) {
-    thermal::ContactFlux f;
-    f.q = s.c.real("thermal.contact_flux");
-    f.radius = s.body.elements.radius;
-    s.heat->add_source(std::move(f));
-}
-void build_friction_heating(Scene& s) {
-    thermal::FrictionHeating f;
-    f.share = (1.0 - s.c.real("thermal.heat_partition")) * s.c.real("thermal.macro_friction") *
-              s.workpiece.speed;
-    s.heat->add_source(std::move(f));
-}
-void build_contact_conduction(Scene& s) {
-    s.heat->contact_conduction = true;
-}
-void build_temperature_stiffness(Scene& s) {
-    s.beam_temperature.set_stiffness_table(s.c);
-}
-void build_temperature_strength(Scene& s) {
-    s.beam_temperature.set_strength_table(s.c);
-}
 
 // The checks: keys an effect reads that can be refused before packing.
 void check_two_zone(const core::CaseFile& c, const core::Shape&) {
@@ -361,19 +271,6 @@ std::string names_of_all() {
     return list;
 }
 
-std::string joined(const std::vector<EffectLink>& links) {
-    std::string out;
-    for (const auto& l : links)
-        out += (out.empty() ? "" : ", ") + l.effect;
-    return out.empty() ? "-" : out;
-}
-std::string joined(const std::vector<std::string>& v) {
-    std::string out;
-    for (const auto& s : v)
-        out += (out.empty() ? "" : ", ") + s;
-    return out.empty() ? "-" : out;
-}
-
 } // namespace
 
 const std::vector<Effect>& effect_registry() {
@@ -421,6 +318,13 @@ std::vector<std::string> checked_effects(const core::CaseFile& c) {
         require(c, name, "type", "what it does");
         require(c, name, "set", "the set it acts on");
         const Effect* e = find_effect(c.string(k + "type"));
+        if (!e || !e->build_condition) {
+            std::string list;
+            for (const Effect& x : effect_registry())
+                if (x.build_condition) list += (list.empty() ? "" : ", ") + x.name;
+            c.fail(k + "type",
+                   "unknown value \"" + c.string(k + "type") + "\"; expected one of: " + list);
+        }
         const std::string set = c.string(k + "set");
         if (!std::binary_search(sets.begin(), sets.end(), set)) {
             std::string list;
@@ -463,33 +367,6 @@ void check_effect_keys(const core::CaseFile& c, const core::Shape& shape,
                "a scene with effects needs run.t_end > 0");
     for (const Effect& e : effect_registry())
         if (e.check && listed(effects, e.name)) e.check(c, shape);
-}
-
-std::string describe_effects(bool markdown) {
-    std::ostringstream os;
-    if (markdown) {
-        os << "# Effects\n\nGenerated by `abrade effects --markdown`; a test keeps it current. "
-              "A case lists its effects in `effects.list`; nothing else is allocated or "
-              "computed.\n\n"
-           << "| effect | what it does | room | needs | excludes | keys | state it saves |\n"
-           << "|---|---|---|---|---|---|---|\n";
-        for (const Effect& e : effect_registry())
-            os << "| `" << e.name << "` | " << e.doc << " | " << e.room << " | " << joined(e.needs)
-               << " | " << joined(e.excludes) << " | " << joined(e.keys) << " | "
-               << (e.state.empty() ? "-" : e.state) << " |\n";
-        return os.str();
-    }
-    for (const Effect& e : effect_registry()) {
-        os << e.name << "  (" << e.room << (e.mechanical ? ", mechanical step" : "") << ")\n    "
-           << e.doc << "\n";
-        for (const EffectLink& n : e.needs)
-            os << "    needs " << n.effect << ": " << n.why << "\n";
-        for (const EffectLink& x : e.excludes)
-            os << "    excludes " << x.effect << ": " << x.why << "\n";
-        os << "    keys: " << joined(e.keys) << "\n";
-        if (!e.state.empty()) os << "    saves: " << e.state << "\n";
-    }
-    return os.str();
 }
 
 } // namespace abrade::coupling

@@ -1,0 +1,98 @@
+#include "coupling/effect_builders.hpp"
+
+#include "coupling/scene.hpp"
+
+namespace abrade::coupling {
+
+using namespace mechanics;
+
+// The builders: each adds its effect to the scene's parts (scene.hpp).
+void build_beams(Scene& s) {
+    const auto& c = s.c;
+    s.mech->beams = std::make_unique<CohesiveBeams>(s.body.beams, s.body.elements,
+                                                    BeamSection{c.real("micro.radius_ratio"),
+                                                                c.real("micro.youngs_modulus"),
+                                                                c.real("micro.poisson")});
+}
+
+// Two-zone: a beam is in the bottom zone when both its ends are; it takes the hot
+// E_mu, and only bottom-zone beams break.
+void build_two_zone(Scene& s) {
+    CohesiveBeams& b = *s.mech->beams;
+    std::vector<unsigned char> bottom(static_cast<size_t>(s.body.elements.size()), 0);
+    for (const Index i : s.body.sets.get("bottom_zone"))
+        bottom[i] = 1;
+    s.breakable_beams.assign(static_cast<size_t>(b.size()), 0);
+    for (Index k = 0; k < b.size(); ++k) {
+        if (!bottom[b.first()[k]] || !bottom[b.second()[k]]) continue;
+        b.set_youngs_modulus(k, s.c.real("micro.youngs_modulus_hot"));
+        s.breakable_beams[k] = 1;
+    }
+}
+
+void build_failure(Scene& s) {
+    CohesiveBeams& b = *s.mech->beams;
+    const double strength = s.c.real("micro.failure_constant") * s.c.real("micro.failure_stress");
+    for (Index k = 0; k < b.size(); ++k)
+        if (s.breakable_beams.empty() || s.breakable_beams[k]) b.set_strength(k, strength);
+    s.failure = true;
+}
+
+void build_plane_contact(Scene& s) {
+    s.mech->laws.plane = PlaneContact{s.workpiece};
+}
+void build_friction(Scene& s) {
+    s.mech->laws.friction = TangentialFriction(s.mech->contact, s.workpiece);
+}
+void build_pair_contact(Scene& s) {
+    s.mech->laws.pairs = PairContact(s.mech->contact);
+}
+void build_adhesion(Scene& s) {
+    s.mech->laws.adhesion = Adhesion(s.mech->contact);
+}
+
+// The load on the pressure surface, shared equally; those elements are held in x, y
+// and rotation (the rigid wheel).
+void build_load(Scene& s) {
+    MechanicsStage& m = *s.mech;
+    const auto& ps = s.body.sets.get("pressure_surface");
+    const double r_ps = s.c.real_if("load.pressure_radius").value_or(s.body.shape.top_radius());
+    m.total_load = s.c.real("load.pressure") * kPi * r_ps * r_ps;
+    for (const Index i : ps) {
+        m.load[i] = Vec3(0, 0, -m.total_load / static_cast<double>(ps.size()));
+        m.s.fixed[i] = FixX | FixY | FixRotation;
+    }
+}
+
+void build_conduction(Scene& s) {
+    s.heat.emplace(s.c, s.body);
+}
+void build_flux(Scene& s) {
+    s.heat->add_imposed_flux(s.c, s.body);
+}
+void build_convection(Scene& s) {
+    s.heat->add_convection(s.c, s.body);
+}
+void build_contact_flux(Scene& s) {
+    thermal::ContactFlux f;
+    f.q = s.c.real("thermal.contact_flux");
+    f.radius = s.body.elements.radius;
+    s.heat->add_source(std::move(f));
+}
+void build_friction_heating(Scene& s) {
+    thermal::FrictionHeating f;
+    f.share = (1.0 - s.c.real("thermal.heat_partition")) * s.c.real("thermal.macro_friction") *
+              s.workpiece.speed;
+    s.heat->add_source(std::move(f));
+}
+void build_contact_conduction(Scene& s) {
+    s.heat->contact_conduction = true;
+}
+void build_temperature_stiffness(Scene& s) {
+    s.beam_temperature.set_stiffness_table(s.c);
+}
+void build_temperature_strength(Scene& s) {
+    s.beam_temperature.set_strength_table(s.c);
+}
+
+} // namespace abrade::coupling
