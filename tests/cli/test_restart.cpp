@@ -31,6 +31,7 @@ nlohmann::json summary(const fs::path& dir) {
 std::map<std::string, double> numeric_attributes(hid_t obj) {
     std::map<std::string, double> out;
     const int n = H5Aget_num_attrs(obj);
+    EXPECT_GE(n, 0) << "not an object that holds attributes";
     for (int k = 0; k < n; ++k) {
         const hid_t a = H5Aopen_idx(obj, static_cast<unsigned>(k));
         char name[256] = {};
@@ -51,7 +52,10 @@ std::map<std::string, double> numeric_attributes(hid_t obj) {
 // state writes its own group, so this covers whatever an owner saves).
 void expect_same_state(const fs::path& a_file, const fs::path& b_file) {
     const H5Handle a = h5::open_file(a_file.string()), b = h5::open_file(b_file.string());
-    EXPECT_EQ(numeric_attributes(a), numeric_attributes(b));
+    // The header's numbers sit on the root group (a file id holds no attributes).
+    const auto header = numeric_attributes(h5::open_group(a, "/"));
+    EXPECT_EQ(header, numeric_attributes(h5::open_group(b, "/")));
+    EXPECT_TRUE(header.count("step") && header.count("time") && header.count("dt"));
     const auto groups = h5::children(a);
     EXPECT_EQ(groups, h5::children(b));
     EXPECT_GE(groups.size(), 6u)
