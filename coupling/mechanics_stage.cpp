@@ -63,7 +63,7 @@ void MechanicsStage::forces(const std::vector<unsigned char>& third) {
     }
     if (beams) beams->add_forces(s);
     contacts->add_forces(s, third, beams.get());
-    if (!damped.empty()) damping_energy_ -= dt * damp();
+    if (damping) damping_energy_ -= dt * damping->apply(s);
 }
 
 void MechanicsStage::update_load(double t) {
@@ -71,23 +71,6 @@ void MechanicsStage::update_load(double t) {
     load = constant_load_;
     for (const SetForce& f : set_forces)
         f.add(load, t);
-}
-
-double MechanicsStage::damp() {
-    double power = 0.0;
-    auto sign = [](double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; };
-    for (const Index i : damped) {
-        Vec3 df = -viscous_damping * s.mass[i] * s.v[i];
-        Vec3 dm = -viscous_damping * s.inertia[i] * s.w[i];
-        for (int a = 0; a < 3; ++a) {
-            df[a] -= local_damping * std::abs(s.f[i][a]) * sign(s.v[i][a]);
-            dm[a] -= local_damping * std::abs(s.torque[i][a]) * sign(s.w[i][a]);
-        }
-        s.f[i] += df;
-        s.torque[i] += dm;
-        power += df.dot(s.v[i]) + dm.dot(s.w[i]);
-    }
-    return power;
 }
 
 void MechanicsStage::start(const std::vector<unsigned char>& third) {
@@ -117,12 +100,12 @@ void MechanicsStage::after_step(long step, double t) {
 
 void MechanicsStage::save(core::StateWriter& out) const {
     s.save(out);
-    if (!damped.empty()) out.real("damping_energy", damping_energy_);
+    if (damping) out.real("damping_energy", damping_energy_);
 }
 
 void MechanicsStage::restore(const core::StateReader& in) {
     s.restore(in);
-    if (!damped.empty()) damping_energy_ = in.real("damping_energy");
+    if (damping) damping_energy_ = in.real("damping_energy");
 }
 
 std::vector<core::StateOwner*> MechanicsStage::owners() {
@@ -144,7 +127,7 @@ void MechanicsStage::add_measures(nlohmann::json& m) const {
     m["micro_density_kg_m3"] = rho_mu;
     m["load_N"] = total_load;
     m["contact_rebuilds"] = contacts->rebuilds();
-    if (!damped.empty()) m["damping_energy_J"] = damping_energy_;
+    if (damping) m["damping_energy_J"] = damping_energy_;
 }
 
 } // namespace abrade::coupling

@@ -8,6 +8,7 @@
 #include "core/case_file.hpp"
 #include "core/state_io.hpp"
 #include "mechanics/cohesive_beams.hpp"
+#include "mechanics/damping.hpp"
 #include "mechanics/energy_watch.hpp"
 #include "mechanics/escape_guard.hpp"
 #include "mechanics/set_loads.hpp"
@@ -34,9 +35,8 @@ class MechanicsStage final : public core::StateOwner {
     double total_load = 0.0;
     std::vector<mechanics::PrescribedVelocity> velocities;
     std::vector<mechanics::SetForce> set_forces;
-    /// Damping ([damping]): local (Cundall) and viscous, on these elements (empty: none).
-    double local_damping = 0.0, viscous_damping = 0.0;
-    std::vector<Index> damped;
+    /// Damping ([damping]); none when the case has none.
+    std::optional<mechanics::Damping> damping;
 
     /// After the effects: contacts, critical and chosen time step, guards.
     void finish(const core::CaseFile& c, const core::Body& body);
@@ -67,8 +67,6 @@ class MechanicsStage final : public core::StateOwner {
     void forces(const std::vector<unsigned char>& third);
     /// The set forces at time t on top of the constant load.
     void update_load(double t);
-    /// Takes the damping forces out of s.f and s.torque; returns their power (W, <= 0).
-    double damp();
     std::vector<Vec3> constant_load_;
     double damping_energy_ = 0.0; ///< J taken out by damping so far
     long inject_nan_step_ = -1;   ///< test hook ABRADE_TEST_INJECT_NAN=STEP

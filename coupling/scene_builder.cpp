@@ -122,13 +122,13 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
         const std::string set = c.string("damping.set");
         if (!set.empty() && !body.sets.has(set))
             c.fail("damping.set", "this body has no set '" + set + "'");
-        s.mech->local_damping = c.real("damping.local");
-        s.mech->viscous_damping = c.real("damping.viscous");
+        mechanics::Damping d{c.real("damping.local"), c.real("damping.viscous"), {}};
         if (set.empty())
             for (Index i = 0; i < body.elements.size(); ++i)
-                s.mech->damped.push_back(i);
+                d.set.push_back(i);
         else
-            s.mech->damped = body.sets.get(set);
+            d.set = body.sets.get(set);
+        s.mech->damping = std::move(d);
     }
     if (s.mech) {
         s.mech->finish(c, body);

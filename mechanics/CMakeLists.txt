@@ -2,6 +2,7 @@ add_library(abrade_mechanics
   cohesive_beams.cpp
   element_state.cpp
   energy_watch.cpp
+  damping.cpp
   escape_guard.cpp
   set_loads.cpp
   integrator.cpp

@@ -1,0 +1,24 @@
+#include "mechanics/damping.hpp"
+
+#include <cmath>
+
+namespace abrade::mechanics {
+
+double Damping::apply(ElementState& s) const {
+    double power = 0.0;
+    auto sign = [](double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; };
+    for (const Index i : set) {
+        Vec3 df = -viscous * s.mass[i] * s.v[i];
+        Vec3 dm = -viscous * s.inertia[i] * s.w[i];
+        for (int a = 0; a < 3; ++a) {
+            df[a] -= local * std::abs(s.f[i][a]) * sign(s.v[i][a]);
+            dm[a] -= local * std::abs(s.torque[i][a]) * sign(s.w[i][a]);
+        }
+        s.f[i] += df;
+        s.torque[i] += dm;
+        power += df.dot(s.v[i]) + dm.dot(s.w[i]);
+    }
+    return power;
+}
+
+} // namespace abrade::mechanics
