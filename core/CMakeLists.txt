@@ -1,6 +1,7 @@
 add_library(abrade_core
   case_file.cpp
   case_keys.cpp
+  case_keys_scene.cpp
   named_sets.cpp
   neighbour_grid.cpp
   packing.cpp

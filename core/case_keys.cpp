@@ -1,34 +1,21 @@
 #include "core/case_keys.hpp"
 
+#include "core/case_key_table.hpp"
+
 #include <algorithm>
 #include <sstream>
 
 namespace abrade::core {
 
 namespace {
-constexpr double kBig = 1e308;
+constexpr double kBig = kBigKey;
 
 std::vector<KeySpec> make_keys() {
     using T = KeyType;
-    std::vector<KeySpec> k;
-    // add(path, type, unit, default, doc) returns the spec, to set a range or choices on.
-    auto add = [&k](std::string path, T type, std::string unit, std::string def,
+    KeyTable t;
+    auto add = [&t](std::string path, T type, std::string unit, std::string def,
                     std::string doc) -> KeySpec& {
-        KeySpec s;
-        s.path = std::move(path);
-        s.type = type;
-        s.unit = std::move(unit);
-        s.default_value = std::move(def);
-        s.doc = std::move(doc);
-        return k.emplace_back(std::move(s));
-    };
-    auto positive = [](KeySpec& s) {
-        s.min = 0;
-        s.min_exclusive = true;
-    };
-    auto range = [](KeySpec& s, double lo, double hi) {
-        s.min = lo;
-        s.max = hi;
+        return t.add(std::move(path), type, std::move(unit), std::move(def), std::move(doc));
     };
 
     // [case]
@@ -86,79 +73,7 @@ std::vector<KeySpec> make_keys() {
                  "Height of the plane splitting bottom_zone (below) from top_zone (above); "
                  "absent: no zones."));
 
-    // [set.NAME]: sets of elements by region, or combined from other sets
-    add("set.*.region", T::String, "-", "\"\"",
-        "all, box (min, max), sphere (centre, radius), cylinder (centre, axis, radius), "
-        "half_space ((x - point) . normal >= 0), boundary (within distance of a boundary part), "
-        "ids (a file of element indices); empty: a combination (union, intersection, "
-        "difference). Element centres, as packed.")
-        .choices = {"", "all", "box", "boundary", "cylinder", "half_space", "ids", "sphere"};
-    add("set.*.min", T::RealList, "m", "", "box: lowest corner [x, y, z].");
-    add("set.*.max", T::RealList, "m", "", "box: highest corner [x, y, z].");
-    add("set.*.centre", T::RealList, "m", "", "sphere, cylinder: centre [x, y, z].");
-    positive(add("set.*.radius", T::Real, "m", "", "sphere, cylinder: radius."));
-    add("set.*.axis", T::RealList, "-", "[0.0, 0.0, 1.0]", "cylinder: axis direction.");
-    add("set.*.point", T::RealList, "m", "", "half_space: a point of the plane.");
-    add("set.*.normal", T::RealList, "-", "", "half_space: the normal pointing into the set.");
-    add("set.*.part", T::String, "-", "\"\"", "boundary: the shape's boundary part.");
-    range(add("set.*.distance", T::Real, "m", "",
-              "boundary: elements whose surface is within this of the part (default half the "
-              "mean radius)."),
-          0, kBig);
-    add("set.*.file", T::String, "-", "\"\"",
-        "ids: file of element indices (whitespace separated), relative to the case file.");
-    add("set.*.union", T::StringList, "-", "[]", "Elements in any of these sets.");
-    add("set.*.intersection", T::StringList, "-", "[]", "Elements in all of these sets.");
-    add("set.*.difference", T::StringList, "-", "[]",
-        "Elements of the first set that are in none of the others.");
-    add("set.*.allow_empty", T::Boolean, "-", "false", "Accept an empty set (else exit 2).");
-
-    // [condition.NAME]: boundary conditions and loads on a set
-    add("condition.*.type", T::String, "-", "",
-        "What the condition does: one of the registry's condition effects (`abrade effects`, "
-        "docs/effects.md), which also lists the keys each reads.");
-    add("condition.*.set", T::String, "-", "", "The set it acts on.");
-    add("condition.*.axes", T::StringList, "-", "[]", "fix: translations held.").choices = {
-        "x", "y", "z"};
-    add("condition.*.rotation", T::Boolean, "-", "false", "fix: rotation held.");
-    add("condition.*.velocity", T::RealList, "m/s", "",
-        "velocity: [vx, vy, vz] every element of the set moves with (those axes held), "
-        "times the ramp.");
-    add("condition.*.force", T::RealList, "N", "",
-        "force: total [Fx, Fy, Fz] on the set, times the ramp.");
-    add("condition.*.share", T::String, "-", "\"equal\"",
-        "force, heat_flux, set_convection: share over the set's elements equally or by area "
-        "(R_i^2).")
-        .choices = {"area", "equal"};
-    add("condition.*.ramp_times", T::RealList, "s", "[]",
-        "Times of a piecewise-linear factor on the value (strictly increasing; held after "
-        "the last). Empty: constant.");
-    add("condition.*.ramp_factors", T::RealList, "-", "[]", "The factor at ramp_times.");
-    add("condition.*.temperature", T::Real, "degC", "", "temperature: held at this value.");
-    range(add("condition.*.flux", T::Real, "W/m2", "", "heat_flux: flux density."), -kBig, kBig);
-    positive(add("condition.*.area", T::Real, "m2", "",
-                 "heat_flux, set_convection: the surface the set stands for."));
-    range(add("condition.*.h", T::Real, "W/m2K", "", "set_convection: coefficient."), 0, kBig);
-    add("condition.*.ambient", T::Real, "degC", "20.0", "set_convection: ambient temperature.");
-
-    // [damping]
-    range(add("damping.local", T::Real, "-", "0.0",
-              "Cundall's local damping: each force and torque component is reduced by this "
-              "times its magnitude against the velocity. 0: off."),
-          0, 1);
-    range(add("damping.viscous", T::Real, "1/s", "0.0",
-              "Viscous damping: a force -beta m v on each element. 0: off."),
-          0, kBig);
-    add("damping.set", T::String, "-", "\"\"", "The damped set; empty: every element.");
-
-    // [measure.NAME]: series of a set
-    add("measure.*.set", T::String, "-", "", "The set measured.");
-    add("measure.*.quantities", T::StringList, "-", "[\"displacement\"]",
-        "Series of the set's mean, min and max (force also its sum) per component, of its "
-        "temperature, its temperature gradient along z (least squares) and the heat conducted "
-        "into it (W): columns NAME.quantity_axis_stat in series.csv and results.h5.")
-        .choices = {"displacement",         "force",   "heat_flow", "temperature",
-                    "temperature_gradient", "velocity"};
+    add_scene_keys(t);
 
     // [effects]
     add("effects.list", T::StringList, "-", "[]",
@@ -278,6 +193,24 @@ std::vector<KeySpec> make_keys() {
           0.5);
     positive(
         add("calibration.tolerance", T::Real, "-", "0.005", "Relative tolerance on both targets."));
+    add("calibration.test", T::String, "-", "\"\"",
+        "What `abrade calibrate` runs: empty, the built-in tensile test on the case's body; "
+        "tensile, this case (a tensile scene, e.g. cases/verification/tensile.toml) for each "
+        "trial of r_mu and E_mu; conduction, this case (a conduction bar, e.g. "
+        "cases/verification/heat_bar.toml) to find thermal.radius_ratio.")
+        .choices = {"", "conduction", "tensile"};
+    add("calibration.platen", T::String, "-", "\"top\"",
+        "tensile: the measure of the pulled platen's force; stress = -force_z_sum / section.");
+    add("calibration.gauge", T::String, "-", "\"middle\"",
+        "tensile: the measure of the gauge's strain; E = stress / strain_zz, nu = "
+        "-(strain_xx + strain_yy) / 2 strain_zz.");
+    add("calibration.flow", T::String, "-", "\"cold_face\"",
+        "conduction: the measure of the heat flow into the cold face (heat_flow).");
+    add("calibration.gradient", T::String, "-", "\"middle\"",
+        "conduction: the measure of the temperature gradient along z (temperature_gradient); "
+        "K = flow / (section x -gradient).");
+    positive(add("calibration.conductivity", T::Real, "W/mK", "37.0",
+                 "conduction: target macro conductivity."));
 
     // [coupling]
     range(add("coupling.interval", T::Integer, "-", "10",
@@ -293,6 +226,15 @@ std::vector<KeySpec> make_keys() {
         add("run.dt", T::Real, "s", "", "Mechanical time step (default: dt_factor x dt_crit)."));
     positive(add("run.dt_factor", T::Real, "-", "0.1",
                  "Mechanical step as a fraction of the critical-step estimate."));
+    range(add("run.rest_tolerance", T::Real, "-", "0.0",
+              "Stop at rest: when the largest out-of-balance force on a free degree of "
+              "freedom, over the mean reaction of the held elements and load of the loaded "
+              "ones, falls below this (checked every run.rest_check_interval steps; needs a "
+              "condition that holds or loads). 0: run to t_end."),
+          0, 1);
+    range(add("run.rest_check_interval", T::Integer, "-", "200",
+              "Steps between the checks of run.rest_tolerance."),
+          1, 1e9);
     range(add("run.escape_distance", T::Real, "m", "0.0",
               "An element farther than this from the body's starting centre has flown off: it "
               "is frozen where it is and counted (escaped_elements). 0: ten body sizes."),
@@ -307,6 +249,7 @@ std::vector<KeySpec> make_keys() {
               "boundary). 0: only at the end and when SIGINT or SIGTERM stops the run."),
           0, kBig);
 
+    std::vector<KeySpec> k = std::move(t.keys);
     std::sort(k.begin(), k.end(),
               [](const KeySpec& a, const KeySpec& b) { return a.path < b.path; });
     return k;

@@ -39,10 +39,10 @@ void build_failure(Scene& s) {
 }
 
 void build_plane_contact(Scene& s) {
-    s.mech->laws.plane = PlaneContact{s.workpiece};
+    s.mech->laws.plane = PlaneContact{s.workpieces};
 }
 void build_friction(Scene& s) {
-    s.mech->laws.friction = TangentialFriction(s.mech->contact, s.workpiece);
+    s.mech->laws.friction = TangentialFriction(s.mech->contact);
 }
 void build_pair_contact(Scene& s) {
     s.mech->laws.pairs = PairContact(s.mech->contact);
@@ -82,7 +82,7 @@ void build_contact_flux(Scene& s) {
 void build_friction_heating(Scene& s) {
     thermal::FrictionHeating f;
     f.share = (1.0 - s.c.real("thermal.heat_partition")) * s.c.real("thermal.macro_friction") *
-              s.workpiece.speed;
+              s.workpieces.front().speed;
     s.heat->add_source(std::move(f));
 }
 void build_contact_conduction(Scene& s) {

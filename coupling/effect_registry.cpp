@@ -79,20 +79,23 @@ std::vector<Effect> make_registry() {
          true,
          build_failure});
     add({"plane_contact",
-         "elements against the workpiece plane z = 0 (spring-dashpot)",
+         "elements against the workpiece planes: z = 0, or the case's [plane.NAME] "
+         "(spring-dashpot)",
          "mechanics",
          {},
          {},
-         {"contact.stiffness", "contact.restitution"},
+         {"contact.stiffness", "contact.restitution", "plane.*.point", "plane.*.normal"},
          "",
          true,
          build_plane_contact});
     add({"friction",
-         "Tangential Friction: F_t = mu_mu F_n along the workpiece's sliding direction",
+         "Tangential Friction: F_t = mu F_n along the workpiece's sliding direction (mu: "
+         "contact.friction or the plane's friction)",
          "mechanics",
          {{"plane_contact", "friction acts on elements touching the workpiece"}},
          {},
-         {"contact.friction", "contact.friction_third_body", "workpiece.sliding_direction"},
+         {"contact.friction", "contact.friction_third_body", "workpiece.sliding_direction",
+          "plane.*.sliding_direction", "plane.*.friction"},
          "",
          true,
          build_friction});
@@ -173,7 +176,7 @@ std::vector<Effect> make_registry() {
          {{"plane_contact", "friction power comes from the contact forces"},
           {"conduction", kHeatNowhere}},
          {},
-         {"thermal.heat_partition", "thermal.macro_friction", "workpiece.speed"},
+         {"thermal.heat_partition", "thermal.macro_friction", "workpiece.speed", "plane.*.speed"},
          "each element's power of the interval",
          true,
          build_friction_heating});

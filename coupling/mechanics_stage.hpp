@@ -62,9 +62,19 @@ class MechanicsStage final : public core::StateOwner {
     void restore(const core::StateReader& in) override;
     /// dt, critical step, density, load, rebuilds, escapes, energy at the start.
     void add_measures(nlohmann::json& m) const;
+    /// run.rest_tolerance: whether the last check found the scene at rest.
+    bool at_rest() const { return rest_tolerance_ > 0 && residual_ < rest_tolerance_; }
 
   private:
-    void forces(const std::vector<unsigned char>& third);
+    /// check_rest: measure the out-of-balance force before damping takes its share.
+    void forces(const std::vector<unsigned char>& third, bool check_rest = false);
+    /// Largest force on a free degree of freedom over the mean reaction of the held
+    /// elements and load of the loaded ones.
+    double out_of_balance() const;
+    double rest_tolerance_ = 0.0, residual_ = kInf;
+    long rest_interval_ = 200;
+    bool strained_ = false;     ///< initial.strain given
+    double beam_energy0_ = 0.0; ///< J the strained start holds in its beams
     /// The set forces at time t on top of the constant load.
     void update_load(double t);
     std::vector<Vec3> constant_load_;

@@ -11,8 +11,9 @@
 #include "coupling/checkpoint.hpp"
 #include "coupling/effect_registry.hpp"
 #include "coupling/heat_stage.hpp"
+#include "coupling/run_prepare.hpp"
 #include "coupling/scene.hpp"
-#include "mechanics/tensile_calibration.hpp"
+#include "coupling/workpieces.hpp"
 #include "viz/body_file.hpp"
 #include "viz/results_file.hpp"
 #include "viz/vtk_series.hpp"
@@ -58,12 +59,18 @@ fs::path results_dir(const RunOptions& o, const core::CaseFile& c) {
     return o.output_dir.empty() ? fs::path("runs") / c.string("case.name") : o.output_dir;
 }
 
-struct Prepared {
-    core::CaseFile c;
-    core::PackingParams packing;
-    fs::path out;
-    std::vector<std::string> effects;
-};
+} // namespace
+
+void check_mechanics_keys(const core::CaseFile& c, const std::vector<std::string>& effects) {
+    if (c.has("initial.strain") && c.reals("initial.strain").size() != 3)
+        c.fail("initial.strain", "expected three values [ex, ey, ez]");
+    if (any_mechanical(effects)) return;
+    for (const char* k : {"initial.strain", "run.rest_tolerance", "run.rest_check_interval",
+                          "damping.local", "damping.viscous", "damping.set"})
+        if (c.has(k))
+            c.fail(k, "only a mechanical scene reads this key, and the case lists no mechanical "
+                      "effect");
+}
 
 Prepared prepare(const RunOptions& o) {
     core::CaseFile c = core::CaseFile::load(o.case_file, o.overrides);
@@ -74,13 +81,11 @@ Prepared prepare(const RunOptions& o) {
     const std::vector<std::string> effects = checked_effects(c);
     check_effect_keys(c, p.shape, effects);
     check_thermal_keys(c, p.shape);
+    check_mechanics_keys(c, effects);
+    check_calibration_keys(c);
     core::check_case_sets(c, {"bonded", "bottom_zone", "contact_layer", "pressure_surface",
                               "third_body", "top_zone"});
-    const std::vector<double> slide = c.reals("workpiece.sliding_direction");
-    if (slide.size() != 3 || std::abs(slide[2]) > 0 ||
-        slide[0] * slide[0] + slide[1] * slide[1] == 0)
-        c.fail("workpiece.sliding_direction",
-               "expected [x, y, 0], a direction in the workpiece plane z = 0");
+    check_workpieces(c, effects);
 
     if (!o.restart.empty()) {
         if (!any_mechanical(effects))
@@ -103,8 +108,6 @@ void write_json_atomically(const nlohmann::json& j, const fs::path& file) {
     }
     fs::rename(tmp, file);
 }
-
-} // namespace
 
 void check_case(const RunOptions& options) {
     (void)prepare(options);
@@ -213,49 +216,6 @@ RunResult run_case(const RunOptions& options) {
     s["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB
     write_json_atomically(s, prep.out / "summary.json");
     return {prep.out, signal};
-}
-
-fs::path calibrate_case(const RunOptions& options) {
-    Prepared prep = prepare(options);
-    const core::CaseFile& c = prep.c;
-    if (prep.packing.shape.kind != core::ShapeKind::Box &&
-        prep.packing.shape.kind != core::ShapeKind::Cylinder)
-        c.fail("body.shape", "the tensile test needs a box or a cylinder sample");
-    core::Progress progress("packing", options.quiet);
-    core::Body body = core::pack(
-        prep.packing, [&](double f, const std::string& what) { progress.update(f, what); });
-    progress.done();
-    const mechanics::BeamSection start{c.real("micro.radius_ratio"), c.real("micro.youngs_modulus"),
-                                       c.real("micro.poisson")};
-    const double e = c.real("calibration.youngs_modulus"), nu = c.real("calibration.poisson");
-    const auto t0 = std::chrono::steady_clock::now();
-    core::Progress tests("calibration", options.quiet);
-    const mechanics::Calibration cal = mechanics::calibrate(
-        body, e, nu, start, c.real("calibration.tolerance"),
-        [&](int n, const mechanics::BeamSection& s, const mechanics::TensileResult& r) {
-            std::ostringstream os;
-            os.precision(4);
-            os << "tensile test " << n << ": r_mu " << s.radius_ratio << ", E_mu "
-               << s.youngs_modulus / 1e9 << " GPa -> E " << r.youngs_modulus / 1e9 << " GPa, nu "
-               << r.poisson << " (targets " << e / 1e9 << " GPa, " << nu << ")";
-            tests.note(os.str());
-        });
-    tests.done("(" + std::to_string(cal.tensile_tests) + " tensile tests)");
-    fs::create_directories(prep.out);
-    nlohmann::json j;
-    j["case"] = c.string("case.name");
-    j["n_elements"] = body.elements.size();
-    j["target_youngs_modulus_Pa"] = e;
-    j["target_poisson"] = nu;
-    j["radius_ratio"] = cal.section.radius_ratio;
-    j["youngs_modulus_Pa"] = cal.section.youngs_modulus;
-    j["micro_poisson"] = cal.section.poisson;
-    j["reached_youngs_modulus_Pa"] = cal.check.youngs_modulus;
-    j["reached_poisson"] = cal.check.poisson;
-    j["tensile_tests"] = cal.tensile_tests;
-    j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    write_json_atomically(j, prep.out / "calibration.json");
-    return prep.out / "calibration.json";
 }
 
 } // namespace abrade::coupling

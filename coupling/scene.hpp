@@ -30,8 +30,8 @@ struct Scene {
 
     const core::CaseFile& c;
     core::Body& body;
-    const std::vector<std::string> effects; ///< sorted
-    mechanics::Workpiece workpiece;
+    const std::vector<std::string> effects;       ///< sorted
+    std::vector<mechanics::Workpiece> workpieces; ///< planes; heat uses the first
 
     std::optional<MechanicsStage> mech; ///< any mechanical effect
     std::optional<WearMeasures> wear;   ///< with the mechanics

@@ -1,5 +1,6 @@
 #include "coupling/effect_registry.hpp"
 #include "coupling/scene.hpp"
+#include "coupling/workpieces.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -83,6 +84,10 @@ void publish(Scene& s) {
         flags("broken", beam, [&b] { return std::span<const unsigned char>(b.broken()); });
         reals("break_time", "s", beam, 1, [&b] { return std::span<const double>(b.break_time()); });
     }
+    // A case's own planes: each one's reaction (the paper's workpiece keeps its series).
+    if (s.mech && s.mech->laws.plane && !s.c.names("plane").empty())
+        for (const auto& w : s.workpieces)
+            cols.push_back({w.name + ".normal_force", "N", w.name + ".normal_force_N"});
     if (s.heat) {
         const auto heat_cols = HeatStage::columns(!s.mech);
         cols.insert(cols.end(), heat_cols.begin(), heat_cols.end());
@@ -101,9 +106,7 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
     const auto t_start = std::chrono::steady_clock::now();
     auto scene = std::make_unique<Scene>(c, body, effects);
     Scene& s = *scene;
-    const std::vector<double> dir = c.reals("workpiece.sliding_direction");
-    s.workpiece.sliding_direction = Vec3(dir[0], dir[1], 0.0).normalized();
-    s.workpiece.speed = c.real("workpiece.speed");
+    s.workpieces = workpieces(c);
     s.interval = c.integer("coupling.interval");
     if (any_mechanical(effects)) {
         // The body touches the workpiece at t = 0.

@@ -50,6 +50,9 @@ void output(Scene& s, double t) {
                    {static_cast<double>(s.mech->contacts->touching()), s.mech->s.kinetic_energy(),
                     static_cast<double>(s.mech->escape->count())});
     }
+    if (s.mech && s.mech->laws.plane && !s.c.names("plane").empty())
+        for (const double f : s.mech->contacts->plane_forces(s.mech->s))
+            row.push_back(f);
     if (s.heat) s.heat->add_row(row, s.body, s.broken(), !s.mech);
     if (s.measures)
         s.measures->add_row(row, s.mech ? &s.mech->s : nullptr, s.start_positions,
@@ -84,6 +87,18 @@ nlohmann::json measures(Scene& s) {
         m["steps"] = s.heat->solver().stats().steps;
     }
     m["scene_setup_wall_s"] = s.setup_s;
+    // The set measures' last row, in series.csv's units: what a test or a
+    // calibration reads from a run.
+    if (s.measures && s.output.series.rows() > 0) {
+        const auto& cols = s.output.series.columns();
+        const auto& v = s.output.series.values();
+        const size_t last = (s.output.series.rows() - 1) * cols.size();
+        const size_t first = cols.size() - s.measures->columns().size();
+        nlohmann::json f;
+        for (size_t k = first; k < cols.size(); ++k)
+            f[cols[k].csv_name] = v[last + k] * cols[k].csv_scale + cols[k].csv_offset;
+        m["measures_final"] = f;
+    }
     if (!s.restarted_from.empty()) {
         m["restarted_from"] = s.restarted_from;
         m["restart_step"] = s.restart_step;
@@ -147,7 +162,8 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
                 t >= static_cast<double>(s.next_output) * dt_out - 0.5 * s.dt || step == s.n_steps;
             // A stop request waits for the coupling boundary, where the state is whole.
             stopped = boundary ? core::stop_requested() : 0;
-            if (out_now || stopped) {
+            const bool rest = boundary && s.mech && s.mech->at_rest();
+            if (out_now || stopped || rest) {
                 output(s, t);
                 if (out_now) ++s.next_output;
                 std::ostringstream text;
@@ -162,7 +178,7 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
                 checkpoint();
                 next_ckpt = (std::floor(t / ckpt_dt) + 1) * ckpt_dt;
             }
-            if (stopped) break;
+            if (stopped || rest) break;
         }
     } catch (const NumericalError&) {
         // What the run had stays readable: the series so far goes into results.h5.

@@ -10,6 +10,20 @@ const char* const kAxes[] = {"x", "y", "z"};
 const char* unit_of(const std::string& q) {
     return q == "displacement" ? "m" : q == "velocity" ? "m/s" : q == "force" ? "N" : "K";
 }
+// Least-squares slope of y against x over the set (0 when x does not vary).
+template <class X, class Y> double slope(const std::vector<Index>& set, X x, Y y) {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (const Index i : set) {
+        const double xi = x(i), yi = y(i);
+        n += 1;
+        sx += xi;
+        sy += yi;
+        sxx += xi * xi;
+        sxy += xi * yi;
+    }
+    const double den = n * sxx - sx * sx;
+    return den != 0 ? (n * sxy - sx * sy) / den : 0.0;
+}
 bool thermal(const std::string& q) {
     return q == "temperature" || q == "temperature_gradient" || q == "heat_flow";
 }
@@ -39,6 +53,11 @@ std::vector<core::SeriesColumn> SetMeasures::columns() const {
     for (const Measure& m : measures_)
         for (const std::string& q : m.quantities) {
             const std::string base = m.name + "." + q;
+            if (q == "strain") {
+                for (const char* a : {"xx", "yy", "zz"})
+                    out.push_back({base + "_" + a, "-", base + "_" + a});
+                continue;
+            }
             if (q == "temperature_gradient" || q == "heat_flow") {
                 const bool g = q == "temperature_gradient";
                 out.push_back({g ? base + "_z" : base, g ? "K/m" : "W", g ? base + "_z" : base});
@@ -70,17 +89,16 @@ void SetMeasures::add_row(std::vector<double>& row, const mechanics::ElementStat
                 continue;
             }
             if (q == "temperature_gradient") {
-                double n = 0, sz = 0, st = 0, szz = 0, szt = 0;
-                for (const Index i : m.set) {
-                    const double z = x0[i].z(), t = (*temp)[i];
-                    n += 1;
-                    sz += z;
-                    st += t;
-                    szz += z * z;
-                    szt += z * t;
-                }
-                const double den = n * szz - sz * sz;
-                row.push_back(den != 0 ? (n * szt - sz * st) / den : 0.0);
+                row.push_back(slope(
+                    m.set, [&](Index i) { return x0[i].z(); },
+                    [&](Index i) { return (*temp)[i]; }));
+                continue;
+            }
+            if (q == "strain") {
+                for (int a = 0; a < 3; ++a)
+                    row.push_back(slope(
+                        m.set, [&](Index i) { return x0[i][a]; },
+                        [&](Index i) { return s->x[i][a] - x0[i][a]; }));
                 continue;
             }
             if (q == "temperature") {

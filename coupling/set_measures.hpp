@@ -3,7 +3,8 @@
 // start, the velocity and the force of its elements (mean, min and max of each
 // component; force also its sum, the set's resultant) and its temperature (mean,
 // min, max), its temperature gradient along z (least squares over the set, start
-// positions) and the heat conducted into it (a held set's exchange, W), one column
+// positions), the heat conducted into it (a held set's exchange, W) and its strain
+// (per axis the least-squares slope of the displacement against the start position), one column
 // each (NAME.quantity_axis_stat), in series.csv and results.h5.
 #include "core/body.hpp"
 #include "core/case_file.hpp"

@@ -8,8 +8,11 @@
 // between elements). The normal force never pulls (adhesion is separate).
 //
 // Tangential Friction (the paper's law, effect friction): an element touching the
-// workpiece gets F_t = mu F_n along the workpiece's sliding direction; mu is mu_mu,
-// or mu_third when the element belongs to the third body.
+// workpiece gets F_t = mu F_n along the workpiece's sliding direction; mu is the
+// plane's (mu_mu, contact.friction, unless the plane gives its own), or mu_third
+// when the element belongs to the third body. The law is kinematic: it assumes the
+// plane slides far faster than the elements move, so a plane at rest is
+// frictionless.
 //
 // Pair contact (effect pair_contact): the normal law between elements no intact
 // beam joins, with a low kinetic friction mu_third against their relative sliding
@@ -27,6 +30,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 namespace abrade::mechanics {
 
@@ -55,11 +59,15 @@ struct NormalSpringDashpot {
 };
 
 struct TangentialFriction {
-    double mu = 0.7, mu_third = 0.05;
-    Vec3 direction = Vec3(1, 0, 0); ///< the workpiece's sliding direction
-    TangentialFriction(const ContactParams& p, const Workpiece& w)
-        : mu(p.friction), mu_third(p.friction_third), direction(w.sliding_direction) {}
-    Vec3 force(double fn, bool third) const { return (third ? mu_third : mu) * fn * direction; }
+    double mu_third = 0.05; ///< when a third-body element takes part
+    explicit TangentialFriction(const ContactParams& p = {}) : mu_third(p.friction_third) {}
+    /// Along the plane's sliding direction, with its coefficient (mu_third for the
+    /// third body). The law assumes the plane slides far faster than the elements
+    /// move: a plane at rest is frictionless.
+    Vec3 force(double fn, bool third, const Workpiece& w) const {
+        if (w.speed == 0) return Vec3::Zero();
+        return (third ? mu_third : w.friction) * fn * w.sliding_direction;
+    }
 };
 
 struct PairContact {
@@ -78,9 +86,10 @@ struct Adhesion {
         : gamma(p.adhesion), gamma_plane(p.adhesion_plane), range(p.adhesion_range) {}
 };
 
-/// Elements against the workpiece plane z = 0 (effect plane_contact).
+/// Elements against the workpiece planes (effect plane_contact): the paper's z = 0,
+/// or the case's [plane.NAME] tables.
 struct PlaneContact {
-    Workpiece workpiece;
+    std::vector<Workpiece> planes{Workpiece{}};
 };
 
 /// The laws a scene applies: the normal law always, the others when present.
@@ -91,11 +100,12 @@ struct ContactLaws {
     std::optional<PairContact> pairs;
     std::optional<Adhesion> adhesion;
     explicit ContactLaws(const ContactParams& p = {}) : normal(p) {}
-    /// Every law with these parameters, the workpiece sliding along +x.
-    static ContactLaws all(const ContactParams& p = {}, const Workpiece& w = {}) {
+    /// Every law with these parameters, the workpiece z = 0 sliding along +x.
+    static ContactLaws all(const ContactParams& p = {}, Workpiece w = {}) {
         ContactLaws l(p);
-        l.plane = PlaneContact{w};
-        l.friction = TangentialFriction(p, w);
+        w.friction = p.friction;
+        l.plane = PlaneContact{{w}};
+        l.friction = TangentialFriction(p);
         l.pairs = PairContact(p);
         l.adhesion = Adhesion(p);
         return l;

@@ -92,14 +92,18 @@ TensileResult virtual_tensile_test(const core::Body& sample, const BeamSection& 
 
 namespace abrade::mechanics {
 
-Calibration
-calibrate(const core::Body& sample, double target_e, double target_nu, BeamSection start,
-          double rel_tol,
-          const std::function<void(int, const BeamSection&, const TensileResult&)>& on_test) {
+Calibration calibrate(const core::Body& sample, double target_e, double target_nu,
+                      BeamSection start, double rel_tol, const TestListener& on_test) {
+    return calibrate([&](const BeamSection& sec) { return virtual_tensile_test(sample, sec); },
+                     target_e, target_nu, start, rel_tol, on_test);
+}
+
+Calibration calibrate(const TensileTest& tensile, double target_e, double target_nu,
+                      BeamSection start, double rel_tol, const TestListener& on_test) {
     Calibration out;
     auto test = [&](const BeamSection& sec) {
         ++out.tensile_tests;
-        const TensileResult r = virtual_tensile_test(sample, sec);
+        const TensileResult r = tensile(sec);
         if (on_test) on_test(out.tensile_tests, sec, r);
         return r;
     };

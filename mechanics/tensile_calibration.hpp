@@ -36,12 +36,18 @@ struct Calibration {
     int tensile_tests = 0; ///< how many tests it took
 };
 
+/// A tensile test at given micro values: virtual_tensile_test on a body, or a
+/// tensile case run by `abrade calibrate`.
+using TensileTest = std::function<TensileResult(const BeamSection&)>;
+using TestListener = std::function<void(int, const BeamSection&, const TensileResult&)>;
+
 /// Finds r_mu for the macro Poisson ratio (secant), then E_mu for the macro Young's
 /// modulus (the static response is linear in E_mu), each within rel_tol.
 /// on_test, when given, hears after every tensile test what it found (for progress).
-Calibration
-calibrate(const core::Body& sample, double target_youngs_modulus, double target_poisson,
-          BeamSection start, double rel_tol = 0.005,
-          const std::function<void(int, const BeamSection&, const TensileResult&)>& on_test = {});
+Calibration calibrate(const TensileTest& test, double target_youngs_modulus, double target_poisson,
+                      BeamSection start, double rel_tol = 0.005, const TestListener& on_test = {});
+/// The same with virtual_tensile_test on the sample.
+Calibration calibrate(const core::Body& sample, double target_youngs_modulus, double target_poisson,
+                      BeamSection start, double rel_tol = 0.005, const TestListener& on_test = {});
 
 } // namespace abrade::mechanics

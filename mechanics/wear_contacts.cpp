@@ -89,15 +89,16 @@ void WearContacts::restore(const core::StateReader& in) {
     Vec3 f = Vec3::Zero();
     const double ri = radius_[i];
     plane_fn_[i] = 0.0;
-    if (laws_.plane) {
-        const double gap = s.x[i].z() - ri;
-        const double fn = gap < 0 ? normal.force(gap, s.mass[i], s.v[i].z()) : 0.0;
-        if (adhesion && third[i] && gap < adhesion->range * ri)
-            f.z() -= adhesion->gamma_plane * k * ri;
-        f.z() += fn;
-        plane_fn_[i] = fn;
-        if (laws_.friction && fn > 0) f += laws_.friction->force(fn, third[i]);
-    }
+    if (laws_.plane)
+        for (const Workpiece& w : laws_.plane->planes) {
+            const double gap = w.gap(s.x[i], ri);
+            const double fn = gap < 0 ? normal.force(gap, s.mass[i], s.v[i].dot(w.normal)) : 0.0;
+            if (adhesion && third[i] && gap < adhesion->range * ri)
+                f -= (adhesion->gamma_plane * k * ri) * w.normal;
+            f += fn * w.normal;
+            plane_fn_[i] += fn;
+            if (laws_.friction && fn > 0) f += laws_.friction->force(fn, third[i], w);
+        }
     if (pairs_) {
         const PairContact& pair = *laws_.pairs;
         // Adhesion reaches range * R_eff past touching; without it nothing does.
@@ -202,10 +203,11 @@ double WearContacts::elastic_energy(const ElementState& s, const CohesiveBeams* 
     const double k = laws_.normal.stiffness;
     double e = 0.0;
     if (laws_.plane)
-        for (Index i = 0; i < s.size(); ++i) {
-            const double overlap = radius_[i] - s.x[i].z();
-            if (overlap > 0) e += 0.5 * k * overlap * overlap;
-        }
+        for (const Workpiece& w : laws_.plane->planes)
+            for (Index i = 0; i < s.size(); ++i) {
+                const double overlap = -w.gap(s.x[i], radius_[i]);
+                if (overlap > 0) e += 0.5 * k * overlap * overlap;
+            }
     if (pairs_) maybe_rebuild(s, beams);
     for (const Touch& t : touching_pairs(s, beams))
         e += 0.5 * k * t.overlap * t.overlap;
@@ -227,6 +229,20 @@ std::vector<WearContacts::Touch> WearContacts::touching_pairs(const ElementState
             if (overlap > 0)
                 out.push_back({i, j, overlap, radius_[i] * radius_[j] / (radius_[i] + radius_[j])});
         }
+    return out;
+}
+
+std::vector<double> WearContacts::plane_forces(const ElementState& s) const {
+    std::vector<double> out;
+    if (!laws_.plane) return out;
+    for (const Workpiece& w : laws_.plane->planes) {
+        double sum = 0.0;
+        for (Index i = 0; i < s.size(); ++i) {
+            const double gap = w.gap(s.x[i], radius_[i]);
+            if (gap < 0) sum += laws_.normal.force(gap, s.mass[i], s.v[i].dot(w.normal));
+        }
+        out.push_back(sum);
+    }
     return out;
 }
 

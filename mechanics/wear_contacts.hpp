@@ -1,5 +1,5 @@
 #pragma once
-// Contacts of the wear scene: every element against the workpiece plane z = 0,
+// Contacts of the wear scene: every element against the workpiece planes,
 // and element pairs not joined by an intact beam, found by a neighbour list
 // rebuilt only when some element has moved more than half the skin. Forces are
 // gathered per element over its own full neighbour row (fixed order: the result
@@ -25,6 +25,9 @@ class WearContacts final : public core::StateOwner {
     /// Normal force of each element on the workpiece at the last add_forces (N).
     const std::vector<double>& plane_normal_force() const { return plane_fn_; }
     Index touching() const;
+    /// Each plane's total normal force on the elements in state s (N), as the kernel
+    /// computes it; empty without plane contact.
+    std::vector<double> plane_forces(const ElementState& s) const;
     /// Pairs in contact now that no intact beam joins (i < j), with their overlap (m)
     /// and effective radius (m), in list order.
     struct Touch {

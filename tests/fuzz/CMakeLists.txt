@@ -10,7 +10,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(toml11 3.7 REQUIRED)
 set(src ${CMAKE_CURRENT_SOURCE_DIR}/../..)
-add_executable(fuzz_case_file fuzz_case_file.cpp ${src}/core/case_file.cpp ${src}/core/case_keys.cpp)
+add_executable(fuzz_case_file fuzz_case_file.cpp ${src}/core/case_file.cpp ${src}/core/case_keys.cpp
+                              ${src}/core/case_keys_scene.cpp)
 target_include_directories(fuzz_case_file PRIVATE ${src})
 target_link_libraries(fuzz_case_file PRIVATE toml11::toml11)
 target_compile_options(fuzz_case_file PRIVATE -g -fsanitize=fuzzer,address,undefined

@@ -12,6 +12,9 @@
 #include "thermal/conduction_calibration.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 
 #include <cmath>
 
@@ -24,6 +27,122 @@ double last(const fs::path& csv, const std::string& column) {
     return csv_column(csv, column).back();
 }
 } // namespace
+
+// The virtual tensile test written as a case (cases/verification/tensile.toml) against
+// mechanics::virtual_tensile_test on the same sample: E = platen stress over the middle
+// half's axial strain, nu = its lateral over its axial strain, both within 0.5 %.
+TEST(CaseScenes, TensileCaseAsCalibration) {
+    const fs::path file = source_dir() / "cases/verification/tensile.toml";
+    const fs::path out = temp_dir("tensile");
+    const auto r = run_abrade("run " + file.string() + " -q -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const fs::path csv = out / "series.csv";
+    const core::CaseFile c = core::CaseFile::load(file);
+    const double area = c.reals("body.size")[0] * c.reals("body.size")[1];
+    const double ez = last(csv, "middle.strain_zz");
+    const double e = -last(csv, "top.force_z_sum") / area / ez;
+    const double nu = -0.5 * (last(csv, "middle.strain_xx") + last(csv, "middle.strain_yy")) / ez;
+
+    const core::Body body = core::pack(core::packing_params(c));
+    const mechanics::TensileResult t = mechanics::virtual_tensile_test(
+        body,
+        {c.real("micro.radius_ratio"), c.real("micro.youngs_modulus"), c.real("micro.poisson")});
+    std::printf("tensile case: E %.2f GPa, nu %.4f; virtual_tensile_test: E %.2f GPa, nu %.4f "
+                "(%+.3f %%, %+.3f %%)\n",
+                e / 1e9, nu, t.youngs_modulus / 1e9, t.poisson, 100 * (e / t.youngs_modulus - 1),
+                100 * (nu / t.poisson - 1));
+    EXPECT_NEAR(e, t.youngs_modulus, 0.005 * t.youngs_modulus);
+    EXPECT_NEAR(nu, t.poisson, 0.005 * t.poisson);
+}
+
+// `abrade calibrate` driving the tensile case: every trial is a run of the case; the
+// targets are reached and the micro values are those the built-in calibration finds on
+// the same sample (within 0.5 %).
+TEST(CaseScenes, CalibrateDrivesTheTensileCase) {
+    const fs::path file = source_dir() / "cases/verification/tensile.toml";
+    const fs::path out = temp_dir("calibrate_tensile");
+    const auto r = run_abrade("calibrate " + file.string() + " -q -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto j = nlohmann::json::parse(read_file(out / "calibration.json"));
+    const core::CaseFile c = core::CaseFile::load(file);
+    const double e = c.real("calibration.youngs_modulus"), nu = c.real("calibration.poisson");
+    EXPECT_NEAR(j["reached_youngs_modulus_Pa"].get<double>(), e, 0.005 * e);
+    EXPECT_NEAR(j["reached_poisson"].get<double>(), nu, 0.005 * nu);
+    const mechanics::Calibration built_in = mechanics::calibrate(
+        core::pack(core::packing_params(c)), e, nu,
+        {c.real("micro.radius_ratio"), c.real("micro.youngs_modulus"), c.real("micro.poisson")});
+    const double r_mu = j["radius_ratio"], e_mu = j["youngs_modulus_Pa"];
+    std::printf("calibrated by the case: r_mu %.4f, E_mu %.1f GPa (%d runs); built in: %.4f, "
+                "%.1f GPa\n",
+                r_mu, e_mu / 1e9, j["tensile_tests"].get<int>(), built_in.section.radius_ratio,
+                built_in.section.youngs_modulus / 1e9);
+    EXPECT_NEAR(r_mu, built_in.section.radius_ratio, 0.005 * built_in.section.radius_ratio);
+    EXPECT_NEAR(e_mu, built_in.section.youngs_modulus, 0.005 * built_in.section.youngs_modulus);
+}
+
+// `abrade calibrate` driving the conduction bar (the thin bar of the test above, to a
+// conductivity of 30 W/mK): the network is linear in A_th, so the check run reaches it.
+TEST(CaseScenes, CalibrateDrivesTheConductionBar) {
+    const fs::path file = source_dir() / "cases/verification/heat_bar.toml";
+    const fs::path out = temp_dir("calibrate_bar");
+    const auto r = run_abrade("calibrate " + file.string() + " -q -o " + out.string() +
+                              " --set 'body.size=[42e-6, 42e-6, 150e-6]' --set "
+                              "body.element_count=1409 --set calibration.conductivity=30");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto j = nlohmann::json::parse(read_file(out / "calibration.json"));
+    std::printf("conduction calibration: r_th %.4f -> %.4f, K %.3f -> %.3f W/mK\n",
+                j["trial_radius_ratio"].get<double>(), j["thermal_radius_ratio"].get<double>(),
+                j["trial_conductivity_W_mK"].get<double>(),
+                j["reached_conductivity_W_mK"].get<double>());
+    EXPECT_NEAR(j["reached_conductivity_W_mK"].get<double>(), 30.0, 0.005 * 30.0);
+    EXPECT_LT(j["thermal_radius_ratio"].get<double>(), j["trial_radius_ratio"].get<double>());
+}
+
+// Two workpieces as objects (cases/verification/wedge.toml): a sphere pressed by F
+// along -z into a frictionless V-groove of planes tilted by beta = 30 degrees. At
+// rest each plane carries F / (2 cos beta).
+TEST(CaseScenes, WedgeSplitsTheLoad) {
+    const fs::path file = source_dir() / "cases/verification/wedge.toml";
+    const fs::path out = temp_dir("wedge");
+    const auto r = run_abrade("run " + file.string() + " -q -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(nlohmann::json::parse(read_file(out / "summary.json"))["at_rest"].get<bool>());
+    const core::CaseFile c = core::CaseFile::load(file);
+    const double f = -c.reals("condition.press.force")[2];
+    const double each = f / (2 * c.reals("plane.left.normal")[2]);
+    const double left = last(out / "series.csv", "left.normal_force_N");
+    const double right = last(out / "series.csv", "right.normal_force_N");
+    std::printf("wedge: planes carry %.6g and %.6g N, closed form %.6g N each\n", left, right,
+                each);
+    EXPECT_NEAR(left, each, 1e-3 * each);
+    EXPECT_NEAR(right, each, 1e-3 * each);
+}
+
+// The critical-step estimate as a case (cases/verification/critical_step.toml): a free
+// strained cube vibrates undamped. At half the estimate its kinetic energy never
+// exceeds the energy its beams held at the start (and, shared with the strain, comes
+// to about half of it); at three times the estimate the run stops with exit code 3
+// and the energy watch's diagnosis.
+TEST(CaseScenes, CriticalStepCase) {
+    const fs::path file = source_dir() / "cases/verification/critical_step.toml";
+    const fs::path stable = temp_dir("critical_stable"), unstable = temp_dir("critical_unstable");
+    const auto ok =
+        run_abrade("run " + file.string() + " -q --set run.dt_factor=0.5 -o " + stable.string());
+    ASSERT_EQ(ok.exit_code, 0) << ok.output;
+    const double e0 =
+        nlohmann::json::parse(read_file(stable / "summary.json"))["beam_energy_at_start_J"];
+    const auto ke = csv_column(stable / "series.csv", "kinetic_energy_J");
+    const double top = *std::max_element(ke.begin(), ke.end());
+    std::printf("critical step: kinetic energy at most %.3g of the start's %.3g J, %.3g at the "
+                "end\n",
+                top / e0, e0, ke.back() / e0);
+    EXPECT_LT(top, e0);
+    EXPECT_GT(ke.back(), 0.2 * e0) << "the cube vibrates";
+    const auto bad =
+        run_abrade("run " + file.string() + " -q --set run.dt_factor=3 -o " + unstable.string());
+    EXPECT_EQ(bad.exit_code, 3) << bad.output;
+    EXPECT_NE(bad.output.find("unstable integration"), std::string::npos) << bad.output;
+}
 
 // Euler-Bernoulli with Timoshenko's shear term: delta = P L^3 / 3 E I + P L / (kappa G A),
 // square section b = h, kappa = 5/6, G = E / 2 (1 + nu). L runs from the top of the
