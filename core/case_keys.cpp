@@ -89,6 +89,8 @@ std::vector<KeySpec> make_keys() {
                  "Specific heat capacity c_p at material.temperatures."));
     positive(add("material.youngs_modulus", T::RealList, "Pa", "[385e9, 370e9, 343e9]",
                  "Macro Young's modulus at material.temperatures (temperature_stiffness)."));
+    add("material.melting_temperature", T::Real, "degC", "2072.0",
+        "Alumina's melting point (effect melting).");
     positive(add("material.density", T::Real, "kg/m3", "3900.0",
                  "Real density (heat capacity); never the micro density of mass scaling."));
 
@@ -123,9 +125,6 @@ std::vector<KeySpec> make_keys() {
               "friction_heating: R_w, the share of the friction power that goes to the "
               "workpiece."),
           0, 1);
-    range(add("thermal.macro_friction", T::Real, "-", "0.23",
-              "friction_heating: mu of the tribometer (not mu_mu)."),
-          0, 10);
     add("thermal.solver", T::String, "-", "\"cvode\"",
         "Time integrator of the temperatures: cvode (BDF, variable step, rtol/atol) or "
         "explicit (forward Euler at 0.9 of its stability limit, for comparison).")
@@ -157,8 +156,19 @@ std::vector<KeySpec> make_keys() {
                    "Linear between points, held outside; C still multiplies it.");
     positive(sf);
     sf.allow_infinite = true;
+    add("micro.mass_scaling", T::String, "-", "\"total_mass\"",
+        "How the elements' density is chosen: total_mass (the paper's: the body weighs "
+        "micro.total_mass), wave (a compression wave, c = sqrt(E / rho_bulk) with E the "
+        "first material.youngs_modulus, crosses the body's height in micro.wave_fraction of "
+        "micro.contact_time) or none (material.density).")
+        .choices = {"none", "total_mass", "wave"};
     positive(add("micro.total_mass", T::Real, "kg", "10.0",
-                 "Mass scaling: the micro density makes the body weigh this much."));
+                 "Mass scaling total_mass: the micro density makes the body weigh this much."));
+    range(add("micro.wave_fraction", T::Real, "-", "0.02",
+              "Mass scaling wave: the wave's transit over the contact time."),
+          1e-6, 1);
+    positive(add("micro.contact_time", T::Real, "s", "",
+                 "Mass scaling wave: the contact time (default run.t_end)."));
 
     // [contact]
     positive(add("contact.stiffness", T::Real, "N/m", "1e6", "kappa of every contact law."));

@@ -91,6 +91,26 @@ void add_scene_keys(KeyTable& t) {
               "mu of elements against this plane (effect friction); default contact.friction."),
           0, 10);
 
+    // [settle]: effect settling
+    positive(add("settle.ramp_time", T::Real, "s", "",
+                 "The load rises linearly over this time (default ten wave transits, "
+                 "wave_transit_s in summary.json)."));
+    range(add("settle.damping", T::Real, "-", "0.7",
+              "Local (Cundall) damping on every element while settling."),
+          0, 1);
+    positive(add("settle.tolerance", T::Real, "-", "1e-3",
+                 "Settled when |load - workpiece force| / load is below this (and the share "
+                 "holds)."));
+    range(add("settle.share", T::Real, "-", "0.99",
+              "Settled only when the workpieces carry at least this share of the load."),
+          0, 1);
+    positive(add("settle.max_time", T::Real, "s", "",
+                 "Not settled by then: the run stops with exit code 3 (default 100 wave "
+                 "transits)."));
+    add("settle.failure", T::Boolean, "-", "false", "Beams may break while settling.");
+    range(add("settle.check_interval", T::Integer, "-", "100", "Steps between the checks."), 1,
+          1e9);
+
     // [initial]
     add("initial.strain", T::RealList, "-", "[0.0, 0.0, 0.0]",
         "An affine start: each element's centre X starts at X + [ex X_x, ey X_y, ez X_z] "

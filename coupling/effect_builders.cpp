@@ -64,6 +64,23 @@ void build_load(Scene& s) {
     }
 }
 
+void build_settling(Scene& s) {
+    MechanicsStage::Settling p;
+    const double transit = s.mech->wave_transit_s;
+    p.ramp_time = s.c.real_if("settle.ramp_time").value_or(10 * transit);
+    p.max_time = s.c.real_if("settle.max_time").value_or(100 * transit);
+    p.damping = s.c.real("settle.damping");
+    p.tolerance = s.c.real("settle.tolerance");
+    p.share = s.c.real("settle.share");
+    p.failure = s.c.boolean("settle.failure");
+    p.check_interval = s.c.integer("settle.check_interval");
+    s.mech->settling = p;
+}
+
+void build_melting(Scene& s) {
+    s.melting = s.c.real("material.melting_temperature") + kZeroCelsius;
+}
+
 void build_conduction(Scene& s) {
     s.heat.emplace(s.c, s.body);
 }
@@ -81,8 +98,9 @@ void build_contact_flux(Scene& s) {
 }
 void build_friction_heating(Scene& s) {
     thermal::FrictionHeating f;
-    f.share = (1.0 - s.c.real("thermal.heat_partition")) * s.c.real("thermal.macro_friction") *
-              s.workpieces.front().speed;
+    f.partition = 1.0 - s.c.real("thermal.heat_partition");
+    f.power.assign(static_cast<size_t>(s.body.elements.size()), 0.0);
+    s.mech->track_friction_work();
     s.heat->add_source(std::move(f));
 }
 void build_contact_conduction(Scene& s) {

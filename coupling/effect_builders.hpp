@@ -13,6 +13,8 @@ void build_friction(Scene& s);
 void build_pair_contact(Scene& s);
 void build_adhesion(Scene& s);
 void build_load(Scene& s);
+void build_settling(Scene& s);
+void build_melting(Scene& s);
 void build_conduction(Scene& s);
 void build_flux(Scene& s);
 void build_convection(Scene& s);

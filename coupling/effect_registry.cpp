@@ -127,6 +127,17 @@ std::vector<Effect> make_registry() {
          true,
          build_load,
          check_load});
+    add({"settling",
+         "the load comes on in a damped ramp, without friction, heat or failure, until the "
+         "workpiece carries it; t = 0 of the contact starts from rest after",
+         "coupling",
+         {{"plane_contact", "the workpiece carries the settled load"}},
+         {},
+         {"settle.ramp_time", "settle.damping", "settle.tolerance", "settle.share",
+          "settle.max_time", "settle.failure", "settle.check_interval"},
+         "how it settled (steps, time, share, residual)",
+         true,
+         build_settling});
     // Heat: the network before its sources; the imposed flux before convection, which
     // leaves the heated elements out.
     add({"conduction",
@@ -171,15 +182,27 @@ std::vector<Effect> make_registry() {
          true,
          build_contact_flux});
     add({"friction_heating",
-         "friction power (1 - R_w) mu s F_n into each touching element",
+         "(1 - R_w) times the work of the applied friction (mu F_n s) into the elements it "
+         "acted on, every coupling interval, conserved",
          "thermal",
-         {{"plane_contact", "friction power comes from the contact forces"},
+         {{"friction", "the heat is the work of the applied friction"},
           {"conduction", kHeatNowhere}},
          {},
-         {"thermal.heat_partition", "thermal.macro_friction", "workpiece.speed", "plane.*.speed"},
+         {"thermal.heat_partition", "contact.friction", "workpiece.speed", "plane.*.speed"},
          "each element's power of the interval",
          true,
          build_friction_heating});
+    add({"melting",
+         "a grain element past material.melting_temperature leaves the body as third body "
+         "(its beams break) at the next coupling boundary",
+         "coupling",
+         {{"beams", "an element leaves the body by its beams"},
+          {"conduction", "melting follows the temperatures"}},
+         {},
+         {"material.melting_temperature"},
+         "the count of melted elements",
+         true,
+         build_melting});
     add({"contact_conduction",
          "heat through element contacts no intact beam joins, G = 2 K a, a = sqrt(R_eff overlap)",
          "thermal",

@@ -194,7 +194,27 @@ void HeatStage::advance(double t) {
 
 void HeatStage::set_contact_forces(const std::vector<double>& fn) {
     if (auto* s = network_->source<thermal::ContactFlux>()) s->update(fn);
-    if (auto* s = network_->source<thermal::FrictionHeating>()) s->update(fn);
+}
+
+void HeatStage::track_peaks(const std::vector<unsigned char>& third) {
+    const std::vector<double>& t = temperatures();
+    const double last = network_->material().conductivity.temperatures().back();
+    for (size_t e = 0; e < t.size(); ++e) {
+        (third[e] ? peak_third_ : peak_grain_) =
+            std::max(third[e] ? peak_third_ : peak_grain_, t[e]);
+        if (t[e] > last) past_tables_[e] = 1;
+    }
+}
+
+bool HeatStage::friction_heating() const {
+    return network_->source<thermal::FrictionHeating>() != nullptr;
+}
+
+void HeatStage::set_friction_work(const std::vector<double>& work, double t) {
+    std::vector<unsigned char> conducts(work.size(), 0);
+    for (Index e = 0; e < network_->size(); ++e)
+        conducts[e] = work[e] > 0 && network_->connected(e) ? 1 : 0;
+    network_->source<thermal::FrictionHeating>()->update(work, t - solver_->time(), conducts);
 }
 
 void HeatStage::set_contacts(const std::vector<thermal::ThermalNetwork::ContactPair>& pairs) {
@@ -244,6 +264,17 @@ void HeatStage::add_measures(nlohmann::json& m, const core::Body& body,
         m["heated_elements"] = heated_.size();
         m["heated_area_m2"] = heated_area_;
     }
+    if (!past_tables_.empty()) {
+        m["peak_grain_temperature_C"] = peak_grain_ - kZeroCelsius;
+        m["peak_third_body_temperature_C"] =
+            peak_third_ > 0 ? nlohmann::json(peak_third_ - kZeroCelsius) : nlohmann::json(nullptr);
+        m["elements_past_property_tables"] =
+            std::count(past_tables_.begin(), past_tables_.end(), 1);
+    }
+    if (const auto* s = network_->source<thermal::FrictionHeating>()) {
+        m["friction_heat_J"] = s->heat;
+        m["friction_heat_dropped_J"] = s->dropped;
+    }
     // What an explicit scheme would need: its stability limit at the start.
     const std::vector<double> t0(temp.size(), initial_);
     m["explicit_limit_s"] = network_->explicit_limit(t0.data());
@@ -253,11 +284,18 @@ void HeatStage::save(core::StateWriter& out) const {
     out.reals("temperature", temperatures());
     if (const auto* s = network_->source<thermal::ContactFlux>())
         out.reals("contact_flux_power", s->power);
-    if (const auto* s = network_->source<thermal::FrictionHeating>())
+    if (const auto* s = network_->source<thermal::FrictionHeating>()) {
         out.reals("friction_power", s->power);
+        out.real("friction_heat", s->heat);
+        out.real("friction_heat_dropped", s->dropped);
+    }
     out.real("time", solver_->time());
     out.real("energy_in", energy_in_);
     out.real("peak", peak_);
+    if (!past_tables_.empty()) {
+        out.reals("peaks_grain_third", {peak_grain_, peak_third_});
+        out.flags("past_tables", past_tables_);
+    }
     out.count("conducting_contacts_max", conducting_max_);
     const thermal::SolverStats& s = solver_->stats();
     out.reals("solver_stats",
@@ -274,8 +312,11 @@ void HeatStage::restore(const core::StateReader& in) {
         throw std::runtime_error("restart: the checkpoint's temperatures do not match this scene");
     if (auto* s = network_->source<thermal::ContactFlux>())
         s->power = in.reals("contact_flux_power");
-    if (auto* s = network_->source<thermal::FrictionHeating>())
+    if (auto* s = network_->source<thermal::FrictionHeating>()) {
         s->power = in.reals("friction_power");
+        s->heat = in.real("friction_heat");
+        s->dropped = in.real("friction_heat_dropped");
+    }
     // CVODE restarts its BDF history at every coupling boundary anyway, so a
     // checkpoint taken there restarts it identically from the temperatures.
     make_solver(std::move(t), in.real("time"));
@@ -284,6 +325,12 @@ void HeatStage::restore(const core::StateReader& in) {
     solver_->add_prior_stats({n(0), n(1), n(2), n(3), n(4), n(5), n(6)});
     energy_in_ = in.real("energy_in");
     peak_ = in.real("peak");
+    if (!past_tables_.empty()) {
+        const auto p = in.reals("peaks_grain_third");
+        peak_grain_ = p[0];
+        peak_third_ = p[1];
+        past_tables_ = in.flags("past_tables");
+    }
     conducting_max_ = static_cast<Index>(in.count("conducting_contacts_max"));
 }
 

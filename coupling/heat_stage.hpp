@@ -51,6 +51,16 @@ class HeatStage final : public core::StateOwner {
     /// The contacts of the next interval: each touching element's normal force (N),
     /// and the conducting element pairs (contact_conduction).
     void set_contact_forces(const std::vector<double>& normal_force);
+    /// Effect friction_heating: the friction's work per element (J) over the interval
+    /// that ends at t, before advance(t) takes the temperatures over it.
+    bool friction_heating() const;
+    void set_friction_work(const std::vector<double>& work, double t);
+    /// At a coupling boundary of a scene with a third body: the peaks over the intact
+    /// grain and over the third body, and the elements past the tables' last
+    /// temperature (held at its properties there).
+    void track_peaks(const std::vector<unsigned char>& third);
+    /// Before the run (a scene with mechanics): track_peaks will be called.
+    void enable_peak_tracking() { past_tables_.assign(temperatures().size(), 0); }
     void set_contacts(const std::vector<thermal::ThermalNetwork::ContactPair>& pairs);
     /// The sources jumped: the solver restarts its history.
     void reinit() { solver_->reinit(); }
@@ -86,6 +96,8 @@ class HeatStage final : public core::StateOwner {
     std::vector<std::pair<std::vector<Index>, double>> held_; ///< sets and their K
     double heated_area_ = 0.0;                                ///< m2
     double energy_in_ = 0.0, peak_ = 0.0, wall_s_ = 0.0;
+    double peak_grain_ = 0.0, peak_third_ = 0.0; ///< K, with track_peaks
+    std::vector<unsigned char> past_tables_;     ///< ever above the last table temperature
     Index conducting_max_ = 0;
     void make_solver(std::vector<double> start, double t0);
     const char* solver_name() const { return explicit_ ? "explicit" : "cvode"; }

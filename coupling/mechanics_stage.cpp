@@ -1,28 +1,55 @@
 #include "coupling/mechanics_stage.hpp"
 
+#include "core/errors.hpp"
 #include "mechanics/integrator.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
+#include <sstream>
 
 namespace abrade::coupling {
 
 using namespace mechanics;
 
 namespace {
+// The body's height (its elements' extent along z) and its bulk density over the
+// element density (the packing fraction: element volumes over the shape's volume).
+double height(const core::Body& body) {
+    double lo = kInf, hi = -kInf;
+    for (Index i = 0; i < body.elements.size(); ++i) {
+        lo = std::min(lo, body.elements.position[i].z() - body.elements.radius[i]);
+        hi = std::max(hi, body.elements.position[i].z() + body.elements.radius[i]);
+    }
+    return hi - lo;
+}
+
 double micro_density(const core::CaseFile& c, const core::Body& body) {
+    const std::string mode = c.string("micro.mass_scaling");
+    if (mode == "none") return c.real("material.density");
     double volume = 0.0;
     for (Index i = 0; i < body.elements.size(); ++i)
         volume += body.elements.volume(i);
-    return c.real("micro.total_mass") / volume;
+    if (mode == "total_mass") return c.real("micro.total_mass") / volume;
+    // wave: c = H / (f t_c) and rho_bulk = E / c^2, rho_bulk = rho_mu x fraction.
+    const double t_c = c.real_if("micro.contact_time").value_or(c.real("run.t_end"));
+    const double speed = height(body) / (c.real("micro.wave_fraction") * t_c);
+    const double bulk = c.reals("material.youngs_modulus").front() / (speed * speed);
+    return bulk * body.shape.volume() / volume;
 }
 } // namespace
 
 MechanicsStage::MechanicsStage(const core::CaseFile& c, const core::Body& body)
     : rho_mu(micro_density(c, body)) {
+    double volume = 0.0;
+    for (Index i = 0; i < body.elements.size(); ++i)
+        volume += body.elements.volume(i);
+    const double bulk = rho_mu * volume / body.shape.volume();
+    wave_transit_s = height(body) / std::sqrt(c.reals("material.youngs_modulus").front() / bulk);
+    mass_scaling_ = c.string("micro.mass_scaling");
     s = ElementState::at_rest(body.elements, rho_mu);
     const std::vector<double> e = c.reals("initial.strain");
     strained_ = e[0] != 0 || e[1] != 0 || e[2] != 0;
@@ -120,6 +147,81 @@ void MechanicsStage::start(const std::vector<unsigned char>& third) {
     forces(third);
 }
 
+MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>& third,
+                                               const std::function<void()>& tear_off) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Settling& p = *settling;
+    const std::vector<Vec3> full = load;
+    Vec3 total = Vec3::Zero();
+    for (const Vec3& f : full)
+        total += f;
+    const double magnitude = total.norm();
+    std::optional<Damping> kept = std::move(damping);
+    const double kept_energy = damping_energy_;
+    damping = Damping{p.damping, 0.0, {}};
+    for (Index i = 0; i < s.size(); ++i)
+        damping->set.push_back(i);
+    contacts->set_friction(false);
+    const IntegratorSettings settings{dt, 0.0};
+    Settled r;
+    for (long k = 1;; ++k) {
+        const double t = static_cast<double>(k) * dt;
+        const double ramp = std::min(1.0, t / p.ramp_time);
+        for (Index i = 0; i < s.size(); ++i)
+            load[i] = ramp * full[i];
+        kick_drift(s, settings);
+        forces(third);
+        kick(s, settings);
+        if (tear_off) tear_off();
+        if (k % p.check_interval != 0) continue;
+        for (Index i = 0; i < s.size(); ++i)
+            if (!s.x[i].allFinite() || !s.v[i].allFinite())
+                throw NumericalError("settling: non-finite state of element " + std::to_string(i) +
+                                     " at step " + std::to_string(k));
+        // The workpieces' reaction against the load.
+        Vec3 reaction = Vec3::Zero();
+        const std::vector<double> each = contacts->plane_forces(s);
+        for (size_t w = 0; w < each.size(); ++w)
+            reaction += each[w] * laws.plane->planes[w].normal;
+        r = {k, t, 0.0, -reaction.dot(total) / (magnitude * magnitude),
+             (total + reaction).norm() / magnitude};
+        if (t >= p.ramp_time && r.residual < p.tolerance && r.share >= p.share) break;
+        if (t > p.max_time) {
+            std::ostringstream os;
+            os << "settling: not at rest after " << t << " s (" << k << " steps): the workpieces "
+               << "carry " << 100 * r.share << " % of the load, residual " << r.residual
+               << " (settle.tolerance " << p.tolerance << ", settle.share " << p.share << ")";
+            throw NumericalError(os.str());
+        }
+    }
+    for (Index i = 0; i < s.size(); ++i) {
+        s.v[i].setZero();
+        s.w[i].setZero();
+    }
+    damping = std::move(kept);
+    damping_energy_ = kept_energy;
+    contacts->set_friction(true);
+    load = full;
+    forces(third); // at rest, with friction: what the first step starts from
+    watch->set_stored_at_start(contacts->elastic_energy(s, beams.get()) +
+                               (beams ? beams->strain_energy(s) : 0.0));
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double mass = 0.0;
+    for (const double mi : s.mass)
+        mass += mi;
+    const double touching = static_cast<double>(std::max<Index>(contacts->touching(), 1));
+    r.contact_period = 2 * kPi * std::sqrt(mass / (touching * contact.stiffness));
+    r.contact_radius = std::sqrt(contacts->touching_area() / kPi);
+    settled_ = r;
+    return r;
+}
+
+std::vector<double> MechanicsStage::take_friction_work() {
+    std::vector<double> out(friction_work_.size(), 0.0);
+    out.swap(friction_work_);
+    return out;
+}
+
 void MechanicsStage::step(long step, double t, const std::vector<unsigned char>& third) {
     const IntegratorSettings settings{dt, 0.0};
     for (const PrescribedVelocity& v : velocities)
@@ -129,6 +231,14 @@ void MechanicsStage::step(long step, double t, const std::vector<unsigned char>&
     forces(third, rest_tolerance_ > 0 && step % rest_interval_ == 0);
     if (step == inject_nan_step_) s.f[s.size() / 2].x() = std::numeric_limits<double>::quiet_NaN();
     kick(s, settings);
+    if (!friction_work_.empty()) {
+        const std::vector<double>& p = contacts->plane_friction_power();
+        for (Index i = 0; i < s.size(); ++i)
+            if (p[i] > 0) {
+                friction_work_[i] += p[i] * dt;
+                friction_work_total_ += p[i] * dt;
+            }
+    }
 }
 
 void MechanicsStage::after_step(long step, double t) {
@@ -142,11 +252,30 @@ void MechanicsStage::after_step(long step, double t) {
 void MechanicsStage::save(core::StateWriter& out) const {
     s.save(out);
     if (damping) out.real("damping_energy", damping_energy_);
+    if (!friction_work_.empty()) out.real("friction_work", friction_work_total_);
+    if (settled_) {
+        out.real("settle_steps", static_cast<double>(settled_->steps));
+        out.real("settle_time", settled_->time);
+        out.real("settle_wall_s", settled_->wall_s);
+        out.real("settle_share", settled_->share);
+        out.real("settle_residual", settled_->residual);
+        out.real("settle_contact_period", settled_->contact_period);
+        out.real("settle_contact_radius", settled_->contact_radius);
+    }
 }
 
 void MechanicsStage::restore(const core::StateReader& in) {
     s.restore(in);
     if (damping) damping_energy_ = in.real("damping_energy");
+    if (!friction_work_.empty()) friction_work_total_ = in.real("friction_work");
+    if (settling)
+        settled_ = Settled{static_cast<long>(in.real("settle_steps")),
+                           in.real("settle_time"),
+                           in.real("settle_wall_s"),
+                           in.real("settle_share"),
+                           in.real("settle_residual"),
+                           in.real("settle_contact_period"),
+                           in.real("settle_contact_radius")};
 }
 
 std::vector<core::StateOwner*> MechanicsStage::owners() {
@@ -167,9 +296,23 @@ void MechanicsStage::add_measures(nlohmann::json& m) const {
     m["dt_critical_estimate_s"] = crit.dt;
     m["steps_planned"] = n_steps;
     m["micro_density_kg_m3"] = rho_mu;
+    m["mass_scaling"] = mass_scaling_;
+    m["wave_transit_s"] = wave_transit_s;
+    m["kinetic_to_elastic_max"] = watch->kinetic_to_elastic_max();
     m["load_N"] = total_load;
     m["contact_rebuilds"] = contacts->rebuilds();
     if (damping) m["damping_energy_J"] = damping_energy_;
+    if (!friction_work_.empty()) m["friction_work_J"] = friction_work_total_;
+    if (settled_) {
+        m["settle_steps"] = settled_->steps;
+        m["settle_time_s"] = settled_->time;
+        m["settle_wall_s"] = settled_->wall_s;
+        m["settle_workpiece_share"] = settled_->share;
+        m["settle_residual"] = settled_->residual;
+        m["settle_contact_period_s"] = settled_->contact_period;
+        m["settle_contact_radius_um"] = 1e6 * settled_->contact_radius;
+        m["settle_touching_elements"] = contacts->touching();
+    }
     if (rest_tolerance_ > 0) {
         m["at_rest"] = at_rest();
         m["rest_residual"] = residual_;

@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -37,11 +38,41 @@ class MechanicsStage final : public core::StateOwner {
     std::vector<mechanics::SetForce> set_forces;
     /// Damping ([damping]); none when the case has none.
     std::optional<mechanics::Damping> damping;
+    /// Effect settling: the load comes on in a damped ramp, without friction (and
+    /// without failure unless asked), until the workpieces carry it; then the
+    /// velocities are zeroed and the contact's t = 0 begins.
+    struct Settling {
+        double ramp_time = 0.0, damping = 0.7, tolerance = 1e-3, share = 0.99, max_time = 0.0;
+        bool failure = false;
+        long check_interval = 100;
+    };
+    std::optional<Settling> settling;
+    struct Settled {
+        long steps = 0;
+        double time = 0.0, wall_s = 0.0;
+        double share = 0.0;    ///< of the load the workpieces carry
+        double residual = 0.0; ///< |load + workpieces' reaction| / |load|
+        /// 2 pi sqrt(M / (n kappa)): the body bouncing on its n touching elements'
+        /// contact springs, the slowest mode of a settled grain.
+        double contact_period = 0.0;
+        double contact_radius = 0.0; ///< sqrt(patch / pi), the patch touching_area()
+    };
 
     /// After the effects: contacts, critical and chosen time step, guards.
     void finish(const core::CaseFile& c, const core::Body& body);
     /// Before the first step: the contacts' elastic energy, the first forces.
     void start(const std::vector<unsigned char>& third);
+    /// Effect settling, after start(): returns how it went; throws NumericalError when
+    /// the body is not settled by settling->max_time. tear_off, when given, runs
+    /// after every step (settle.failure).
+    Settled settle(const std::vector<unsigned char>& third, const std::function<void()>& tear_off);
+    /// Effect friction_heating: from now on every step adds the plane friction's work
+    /// on each element (J) for take_friction_work.
+    void track_friction_work() { friction_work_.assign(s.size(), 0.0); }
+    /// The work since the last call, per element (and zeroes it).
+    std::vector<double> take_friction_work();
+    /// J the plane friction did over the whole run (with track_friction_work).
+    double friction_work() const { return friction_work_total_; }
     /// One step to time t: kick, drift, forces, kick.
     void step(long step, double t, const std::vector<unsigned char>& third);
     /// After the step and the coupling: energy watch, escapes.
@@ -52,6 +83,7 @@ class MechanicsStage final : public core::StateOwner {
     std::optional<mechanics::EnergyWatch> watch;
     std::optional<mechanics::EscapeGuard> escape;
     double rho_mu = 0.0, dt = 0.0;
+    double wave_transit_s = 0.0; ///< H / sqrt(E / rho_bulk), the body's height
     long n_steps = 0;
     mechanics::CriticalStep crit{};
 
@@ -73,6 +105,10 @@ class MechanicsStage final : public core::StateOwner {
     double out_of_balance() const;
     double rest_tolerance_ = 0.0, residual_ = kInf;
     long rest_interval_ = 200;
+    std::string mass_scaling_;
+    std::optional<Settled> settled_;    ///< after settle(), for the summary and checkpoints
+    std::vector<double> friction_work_; ///< J per element since the last take (if tracked)
+    double friction_work_total_ = 0.0;
     bool strained_ = false;     ///< initial.strain given
     double beam_energy0_ = 0.0; ///< J the strained start holds in its beams
     /// The set forces at time t on top of the constant load.

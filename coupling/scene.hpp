@@ -40,6 +40,7 @@ struct Scene {
     std::optional<SetMeasures> measures;        ///< [measure.NAME], when the case has any
     std::vector<Vec3> start_positions;          ///< for the measured displacements
     bool failure = false;                       ///< beams break
+    double melting = 0.0;                       ///< K: effect melting, else 0
     std::vector<unsigned char> breakable_beams; ///< two_zone: only these may break
     long interval = 1;                          ///< mechanical steps per thermal interval
 

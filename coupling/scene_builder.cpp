@@ -84,6 +84,10 @@ void publish(Scene& s) {
         flags("broken", beam, [&b] { return std::span<const unsigned char>(b.broken()); });
         reals("break_time", "s", beam, 1, [&b] { return std::span<const double>(b.break_time()); });
     }
+    // A settled scene's contact patch (the paper's cases keep their series).
+    if (s.mech && s.mech->settling)
+        cols.insert(cols.end(), {{"contact_area", "m2", "contact_area_um2", 1e12},
+                                 {"contact_radius", "m", "contact_radius_um", 1e6}});
     // A case's own planes: each one's reaction (the paper's workpiece keeps its series).
     if (s.mech && s.mech->laws.plane && !s.c.names("plane").empty())
         for (const auto& w : s.workpieces)
@@ -133,6 +137,14 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
             d.set = body.sets.get(set);
         s.mech->damping = std::move(d);
     }
+    if (s.mech && s.mech->settling) {
+        double loads = s.mech->total_load;
+        for (const auto& f : s.mech->set_forces)
+            loads += f.largest();
+        if (loads == 0)
+            c.fail("effects.list", "settling ramps a load: the case has none (effect load or a "
+                                   "force condition)");
+    }
     if (s.mech) {
         s.mech->finish(c, body);
         s.wear.emplace(body, s.mech->beams.get());
@@ -150,6 +162,7 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
         s.heat->start(s.broken() ? std::span<const unsigned char>(*s.broken())
                                  : std::span<const unsigned char>(none));
     }
+    if (s.heat && s.mech) s.heat->enable_peak_tracking();
     if (!c.names("measure").empty()) {
         s.measures.emplace(c, body, s.mech.has_value(), s.heat.has_value());
         s.start_positions = body.elements.position;

@@ -50,6 +50,10 @@ void output(Scene& s, double t) {
                    {static_cast<double>(s.mech->contacts->touching()), s.mech->s.kinetic_energy(),
                     static_cast<double>(s.mech->escape->count())});
     }
+    if (s.mech && s.mech->settling) {
+        const double a = s.mech->contacts->touching_area();
+        row.insert(row.end(), {a, std::sqrt(a / kPi)});
+    }
     if (s.mech && s.mech->laws.plane && !s.c.names("plane").empty())
         for (const double f : s.mech->contacts->plane_forces(s.mech->s))
             row.push_back(f);
@@ -123,6 +127,16 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
     };
     if (!restarted) {
         if (s.mech) s.mech->start(s.wear->third());
+        if (s.mech && s.mech->settling) {
+            core::Progress settling("settling", io.quiet);
+            std::function<void()> tear;
+            if (s.failure && s.mech->settling->failure)
+                tear = [&s] { s.wear->tear_off(*s.mech->beams, s.mech->s.fixed, 0.0); };
+            const auto r = s.mech->settle(s.wear->third(), tear);
+            std::ostringstream os;
+            os << "(" << r.steps << " steps, workpiece " << 100 * r.share << " % of the load)";
+            settling.done(os.str());
+        }
         heat_from_contacts(s);
         conduct_contacts(s);
         temperatures_to_beams(s);
@@ -148,8 +162,15 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
             const bool boundary = s.coupling_boundary(step);
             if (s.heat && boundary) {
                 const auto t0 = Clock::now();
+                // The interval's friction work heats it (effect friction_heating).
+                if (s.mech && s.heat->friction_heating())
+                    s.heat->set_friction_work(s.mech->take_friction_work(), t);
                 s.heat->advance(t);
                 if (s.mech) {
+                    if (s.melting > 0)
+                        s.wear->melt(*s.mech->beams, s.mech->s.fixed, s.heat->temperatures(),
+                                     s.melting, t);
+                    s.heat->track_peaks(s.wear->third());
                     heat_from_contacts(s);
                     conduct_contacts(s);
                     s.heat->reinit(); // the sources jumped: restart the BDF history

@@ -35,19 +35,41 @@ WearMeasures::WearMeasures(const core::Body& body, const mechanics::CohesiveBeam
 
 void WearMeasures::tear_off(mechanics::CohesiveBeams& beams, std::vector<unsigned char>& fixed,
                             double t) {
-    const std::vector<Index> now = beams.apply_failure(t);
+    account(beams.apply_failure(t), beams, fixed, t);
+}
+
+Index WearMeasures::melt(mechanics::CohesiveBeams& beams, std::vector<unsigned char>& fixed,
+                         const std::vector<double>& temperature, double melting, double t) {
+    std::vector<unsigned char> molten(temperature.size(), 0);
+    Index count = 0;
+    for (size_t e = 0; e < temperature.size(); ++e)
+        if (!third_[e] && temperature[e] > melting) {
+            molten[e] = 1;
+            ++count;
+            // A rattler of the packing has no beam to lose: it leaves as it is.
+            if (!had_beams_[e]) make_third(static_cast<Index>(e), fixed, t);
+        }
+    if (count == 0) return 0;
+    account(beams.break_beams_of(molten, t), beams, fixed, t);
+    melted_ += count;
+    return count;
+}
+
+void WearMeasures::account(const std::vector<Index>& now, const mechanics::CohesiveBeams& beams,
+                           std::vector<unsigned char>& fixed, double t) {
     broken_ += static_cast<Index>(now.size());
     for (const Index k : now)
-        for (const Index e : {beams.first()[k], beams.second()[k]}) {
-            if (--intact_[e] != 0 || !had_beams_[e] || third_[e]) continue;
-            third_[e] = 1;
-            ++third_count_;
-            volume_ += body_.elements.volume(e);
-            max_height_ =
-                std::max(max_height_, body_.elements.position[e].z() + body_.elements.radius[e]);
-            fixed[e] = 0; // a torn-off element is free
-            if (onset_ < 0) onset_ = t;
-        }
+        for (const Index e : {beams.first()[k], beams.second()[k]})
+            if (--intact_[e] == 0 && had_beams_[e] && !third_[e]) make_third(e, fixed, t);
+}
+
+void WearMeasures::make_third(Index e, std::vector<unsigned char>& fixed, double t) {
+    third_[e] = 1;
+    ++third_count_;
+    volume_ += body_.elements.volume(e);
+    max_height_ = std::max(max_height_, body_.elements.position[e].z() + body_.elements.radius[e]);
+    fixed[e] = 0; // a torn-off element is free
+    if (onset_ < 0) onset_ = t;
 }
 
 double WearMeasures::height() const {
@@ -101,6 +123,7 @@ void WearMeasures::add_measures(nlohmann::json& m, core::Body& body) const {
     m["wear_onset_ms"] = onset_ < 0 ? nlohmann::json(nullptr) : nlohmann::json(onset_ * 1e3);
     m["third_body_count"] = third_count_;
     m["broken_beams"] = broken_;
+    m["melted_elements"] = melted_;
 }
 
 void WearMeasures::save(core::StateWriter& out) const {
@@ -111,6 +134,7 @@ void WearMeasures::save(core::StateWriter& out) const {
     out.real("max_height", max_height_);
     out.count("third_count", third_count_);
     out.count("broken_count", broken_);
+    out.count("melted_count", melted_);
 }
 
 void WearMeasures::restore(const core::StateReader& in) {
@@ -125,6 +149,7 @@ void WearMeasures::restore(const core::StateReader& in) {
     max_height_ = in.real("max_height");
     third_count_ = static_cast<Index>(in.count("third_count"));
     broken_ = static_cast<Index>(in.count("broken_count"));
+    melted_ = static_cast<Index>(in.count("melted_count"));
 }
 
 } // namespace abrade::coupling

@@ -21,6 +21,11 @@ class WearMeasures final : public core::StateOwner {
     /// Breaks the beams over their strength; elements left without any become third
     /// body (and free: the load's holds no longer apply).
     void tear_off(mechanics::CohesiveBeams& beams, std::vector<unsigned char>& fixed, double t);
+    /// Effect melting: every grain element above `melting` (K) leaves the body as third
+    /// body, its beams broken; returns how many did now.
+    Index melt(mechanics::CohesiveBeams& beams, std::vector<unsigned char>& fixed,
+               const std::vector<double>& temperature, double melting, double t);
+    Index melted() const { return melted_; }
     /// 1 for third-body elements.
     const std::vector<unsigned char>& third() const { return third_; }
     double volume() const { return volume_; }
@@ -45,7 +50,11 @@ class WearMeasures final : public core::StateOwner {
     std::vector<unsigned char> third_, had_beams_;
     std::vector<int> intact_;
     double volume_ = 0.0, onset_ = -1.0, max_height_ = 0.0;
-    Index third_count_ = 0, broken_ = 0, without_beams_ = 0;
+    Index third_count_ = 0, broken_ = 0, without_beams_ = 0, melted_ = 0;
+    void make_third(Index e, std::vector<unsigned char>& fixed, double t);
+    /// Breaks what `now` lists: elements left without a beam become third body.
+    void account(const std::vector<Index>& now, const mechanics::CohesiveBeams& beams,
+                 std::vector<unsigned char>& fixed, double t);
 };
 
 } // namespace abrade::coupling

@@ -377,6 +377,19 @@ void CohesiveBeams::add_forces(ElementState& s) {
         forces<false>(s);
 }
 
+std::vector<Index> CohesiveBeams::break_beams_of(const std::vector<unsigned char>& ends,
+                                                 double time) {
+    std::vector<Index> now;
+    for (Index k = 0; k < size(); ++k)
+        if (!broken_[k] && (ends[first()[k]] || ends[second()[k]])) {
+            broken_[k] = 1;
+            break_time_[k] = time;
+            clear(k);
+            now.push_back(k);
+        }
+    return now;
+}
+
 std::vector<Index> CohesiveBeams::apply_failure(double time) {
     std::vector<Index> now;
     for (auto& over : over_) {

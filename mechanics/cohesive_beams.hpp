@@ -50,6 +50,9 @@ class CohesiveBeams final : public core::StateOwner {
     /// set after that call counts from the next one); returns them in increasing
     /// index.
     std::vector<Index> apply_failure(double time);
+    /// Breaks every intact beam with an end flagged in `ends` (an element that melted);
+    /// returns them, sorted.
+    std::vector<Index> break_beams_of(const std::vector<unsigned char>& ends, double time);
 
     /// Elastic energy stored in the intact beams in state s (computed on demand).
     double strain_energy(const ElementState& s) const;

@@ -64,6 +64,9 @@ struct TangentialFriction {
     /// Along the plane's sliding direction, with its coefficient (mu_third for the
     /// third body). The law assumes the plane slides far faster than the elements
     /// move: a plane at rest is frictionless.
+    double coefficient(bool third, const Workpiece& w) const {
+        return w.speed == 0 ? 0.0 : third ? mu_third : w.friction;
+    }
     Vec3 force(double fn, bool third, const Workpiece& w) const {
         if (w.speed == 0) return Vec3::Zero();
         return (third ? mu_third : w.friction) * fn * w.sliding_direction;

@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -40,6 +41,7 @@ void EnergyWatch::check(long step, double t, bool check_energy, const ElementSta
     const double floor = 1e-3 * total_load_ * length_ + 1e-15;
     const bool runaway = ke + strain > floor && ke + strain > 1e3 * last_energy_;
     last_energy_ = ke + strain;
+    if (strain > 0) ke_ratio_max_ = std::max(ke_ratio_max_, ke / strain);
     if (!std::isfinite(ke) || ke + strain > bound || runaway) {
         std::ostringstream os;
         os << "unstable integration: mechanical energy " << ke + strain << " J ("
@@ -56,12 +58,14 @@ void EnergyWatch::save(core::StateWriter& out) const {
     out.real("work", work_);
     out.real("last_energy", last_energy_);
     out.real("contact_energy_at_start", stored0_);
+    out.real("kinetic_to_elastic_max", ke_ratio_max_);
 }
 
 void EnergyWatch::restore(const core::StateReader& in) {
     work_ = in.real("work");
     last_energy_ = in.real("last_energy");
     stored0_ = in.real("contact_energy_at_start");
+    ke_ratio_max_ = in.real("kinetic_to_elastic_max");
 }
 
 } // namespace abrade::mechanics

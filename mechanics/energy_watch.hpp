@@ -19,6 +19,9 @@ class EnergyWatch final : public core::StateOwner {
     /// Elastic energy the contacts hold at the start (a packing's overlaps).
     void set_stored_at_start(double e) { stored0_ = e; }
     double stored_at_start() const { return stored0_; }
+    /// The largest kinetic over beam strain energy at the energy checks (0 before any
+    /// strain): how far from quasi-static the run went.
+    double kinetic_to_elastic_max() const { return ke_ratio_max_; }
     /// After the step's second kick; `check_energy` on every tenth step and the last.
     /// other_power: W put in by other means than the loads (prescribed motion).
     void check(long step, double t, bool check_energy, const ElementState& s,
@@ -31,7 +34,7 @@ class EnergyWatch final : public core::StateOwner {
   private:
     double total_load_, length_, dt_;
     CriticalStep crit_;
-    double work_ = 0.0, last_energy_ = kInf, stored0_ = 0.0;
+    double work_ = 0.0, last_energy_ = kInf, stored0_ = 0.0, ke_ratio_max_ = 0.0;
 };
 
 } // namespace abrade::mechanics

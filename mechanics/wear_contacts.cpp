@@ -9,7 +9,7 @@ namespace abrade::mechanics {
 
 WearContacts::WearContacts(std::vector<double> radius, ContactLaws laws)
     : radius_(std::move(radius)), laws_(std::move(laws)), pairs_(laws_.pairs.has_value()),
-      plane_fn_(radius_.size(), 0.0) {
+      plane_fn_(radius_.size(), 0.0), plane_fp_(radius_.size(), 0.0) {
     const double mean =
         std::accumulate(radius_.begin(), radius_.end(), 0.0) / static_cast<double>(radius_.size());
     skin_ = 0.3 * mean;
@@ -89,6 +89,7 @@ void WearContacts::restore(const core::StateReader& in) {
     Vec3 f = Vec3::Zero();
     const double ri = radius_[i];
     plane_fn_[i] = 0.0;
+    plane_fp_[i] = 0.0;
     if (laws_.plane)
         for (const Workpiece& w : laws_.plane->planes) {
             const double gap = w.gap(s.x[i], ri);
@@ -97,7 +98,10 @@ void WearContacts::restore(const core::StateReader& in) {
                 f -= (adhesion->gamma_plane * k * ri) * w.normal;
             f += fn * w.normal;
             plane_fn_[i] += fn;
-            if (laws_.friction && fn > 0) f += laws_.friction->force(fn, third[i], w);
+            if (friction_on_ && laws_.friction && fn > 0) {
+                f += laws_.friction->force(fn, third[i], w);
+                plane_fp_[i] += laws_.friction->coefficient(third[i], w) * fn * w.speed;
+            }
         }
     if (pairs_) {
         const PairContact& pair = *laws_.pairs;
@@ -244,6 +248,13 @@ std::vector<double> WearContacts::plane_forces(const ElementState& s) const {
         out.push_back(sum);
     }
     return out;
+}
+
+double WearContacts::touching_area() const {
+    double a = 0.0;
+    for (size_t i = 0; i < plane_fn_.size(); ++i)
+        if (plane_fn_[i] > 0) a += kPi * radius_[i] * radius_[i];
+    return a;
 }
 
 Index WearContacts::touching() const {

@@ -24,7 +24,12 @@ class WearContacts final : public core::StateOwner {
                     const CohesiveBeams* beams);
     /// Normal force of each element on the workpiece at the last add_forces (N).
     const std::vector<double>& plane_normal_force() const { return plane_fn_; }
+    /// Power of the friction the planes apply to each element at the last add_forces,
+    /// |F_t| times the plane's speed (W).
+    const std::vector<double>& plane_friction_power() const { return plane_fp_; }
     Index touching() const;
+    /// The contact patch: sum of pi R_i^2 over the elements touching a plane (m2).
+    double touching_area() const;
     /// Each plane's total normal force on the elements in state s (N), as the kernel
     /// computes it; empty without plane contact.
     std::vector<double> plane_forces(const ElementState& s) const;
@@ -36,6 +41,8 @@ class WearContacts final : public core::StateOwner {
     };
     std::vector<Touch> touching_pairs(const ElementState& s, const CohesiveBeams* beams) const;
     const ContactLaws& laws() const { return laws_; }
+    /// Friction against the planes on or off (off while the body settles).
+    void set_friction(bool on) { friction_on_ = on; }
     /// Elastic energy in the contacts now (1/2 k overlap^2 over overlapping pairs not
     /// bonded by an intact beam, and against the plane): a packing's small overlaps
     /// hold some, which the energy watch counts as available.
@@ -77,8 +84,9 @@ class WearContacts final : public core::StateOwner {
 
     std::vector<double> radius_;
     ContactLaws laws_;
-    bool pairs_; ///< laws_.pairs, read on every call
-    std::vector<double> plane_fn_;
+    bool pairs_;              ///< laws_.pairs, read on every call
+    bool friction_on_ = true; ///< set_friction
+    std::vector<double> plane_fn_, plane_fp_;
     core::NeighbourList list_;
     /// Per list entry, the beam joining the pair or -1: found once per rebuild, so
     /// the force loop does not search the incidence of every pair every step.

@@ -47,14 +47,36 @@ struct ContactFlux : ContactPower {
     }
 };
 
-/// Friction power share * F_n,i into each touching element, share = (1 - R_w) mu s
-/// (effect friction_heating).
+/// The friction's work into the grain (effect friction_heating): over a coupling
+/// interval, (1 - R_w) times the work the applied friction did on each element
+/// (|F_t| times the plane's speed, summed over the interval's steps), as a constant
+/// power. An element that cannot pass heat on (no conducting link) gives its share to
+/// the elements that can and touched during the interval, by their work; only when
+/// none can is the heat lost, and counted (dropped).
 struct FrictionHeating : ContactPower {
-    double share = 0.0; ///< W/N
-    void update(const std::vector<double>& normal_force) {
-        power.assign(normal_force.size(), 0.0);
-        for (size_t i = 0; i < normal_force.size(); ++i)
-            if (normal_force[i] > 0) power[i] = share * normal_force[i];
+    double partition = 0.0; ///< 1 - R_w
+    double heat = 0.0;      ///< J given to the elements so far
+    double dropped = 0.0;   ///< J no conducting element could take
+    /// work: J per element over the interval; conducts: 1 where the element can pass
+    /// heat on.
+    void update(const std::vector<double>& work, double interval,
+                const std::vector<unsigned char>& conducts) {
+        power.assign(work.size(), 0.0);
+        if (!(interval > 0)) return;
+        double total = 0.0, taking = 0.0;
+        for (size_t i = 0; i < work.size(); ++i) {
+            total += work[i];
+            if (conducts[i]) taking += work[i];
+        }
+        if (total == 0) return;
+        if (taking == 0) {
+            dropped += partition * total;
+            return;
+        }
+        const double scale = partition * total / (taking * interval);
+        for (size_t i = 0; i < work.size(); ++i)
+            if (conducts[i]) power[i] = scale * work[i];
+        heat += partition * total;
     }
 };
 

@@ -11,3 +11,6 @@ add_dependencies(validation_wear abrade)
 abrade_test(validation_bridge validation SOURCES test_bridge.cpp
             LIBS nlohmann_json::nlohmann_json TIMEOUT 1200)
 add_dependencies(validation_bridge abrade)
+abrade_test(validation_main_job validation SOURCES test_main_job.cpp
+            LIBS nlohmann_json::nlohmann_json TIMEOUT 900)
+add_dependencies(validation_main_job abrade)

@@ -18,3 +18,6 @@ endif()
 abrade_test(verification_case_conditions verification SOURCES test_case_conditions.cpp
             LIBS nlohmann_json::nlohmann_json)
 add_dependencies(verification_case_conditions abrade)
+abrade_test(verification_physical_scene verification SOURCES test_physical_scene.cpp
+            LIBS nlohmann_json::nlohmann_json)
+add_dependencies(verification_physical_scene abrade)

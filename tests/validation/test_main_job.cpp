@@ -1,0 +1,46 @@
+// The main job as the physical coupled scene (issue 18): cases/grain_coupled_wfa.toml
+// and its SG twin, settled, friction-heated, melting. What must hold: the workpiece
+// carries the load when sliding starts, the heat is (1 - R_w) times the applied
+// friction's work, the grain heats past 200 C and wears, SG wears less than WFA, and
+// no intact element stays above the melting point. The figures against the
+// tribometer are printed (docs/validation.md), not asserted.
+#include "tests/test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+using namespace abrade::test;
+namespace fs = std::filesystem;
+
+namespace {
+nlohmann::json run(const char* name, double partition) {
+    const fs::path file = source_dir() / "cases" / (std::string(name) + ".toml");
+    const fs::path out = temp_dir(name);
+    const auto r =
+        run_abrade("run " + file.string() + " -q --set output.vtk=false -o " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const auto s = nlohmann::json::parse(read_file(out / "summary.json"));
+    std::printf("%s: wear %.4g mm3, height %.3g um, peak grain %.0f C, third body %.0f C, "
+                "melted %d, friction work %.4g J, kinetic/elastic at most %.3g, contact period "
+                "%.3g ms, settled in %.1f s\n",
+                name, s["wear_volume_mm3"].get<double>(), s["wear_height_um"].get<double>(),
+                s["peak_grain_temperature_C"].get<double>(),
+                s["peak_third_body_temperature_C"].get<double>(), s["melted_elements"].get<int>(),
+                s["friction_work_J"].get<double>(), s["kinetic_to_elastic_max"].get<double>(),
+                1e3 * s["settle_contact_period_s"].get<double>(), s["settle_wall_s"].get<double>());
+    EXPECT_GE(s["settle_workpiece_share"].get<double>(), 0.99) << name;
+    const double work = s["friction_work_J"];
+    EXPECT_NEAR(s["friction_heat_J"].get<double>() + s["friction_heat_dropped_J"].get<double>(),
+                partition * work, 1e-6 * partition * work)
+        << name;
+    EXPECT_GT(s["peak_grain_temperature_C"].get<double>(), 200.0) << name;
+    EXPECT_LE(s["peak_grain_temperature_C"].get<double>(), 2072.0) << name;
+    EXPECT_GT(s["wear_volume_mm3"].get<double>(), 0.0) << name;
+    return s;
+}
+} // namespace
+
+TEST(MainJob, PhysicalSceneWfaAndSg) {
+    const auto wfa = run("grain_coupled_wfa", 0.52), sg = run("grain_coupled_sg", 0.46);
+    EXPECT_LT(sg["wear_volume_mm3"].get<double>(), wfa["wear_volume_mm3"].get<double>());
+}

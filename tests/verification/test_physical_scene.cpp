@@ -1,0 +1,65 @@
+// The parts of the physical wear scene (issue 18) on a small cap
+// (tests/data/physical_small.toml): wave mass scaling, the settled start, heat from
+// the friction's work, melting.
+#include "tests/test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+using namespace abrade::test;
+namespace fs = std::filesystem;
+
+namespace {
+nlohmann::json run(const std::string& name, const std::string& sets = "") {
+    const fs::path file = source_dir() / "tests/data/physical_small.toml";
+    const fs::path out = temp_dir(name);
+    const auto r = run_abrade("run " + file.string() + " -q -o " + out.string() + sets);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return nlohmann::json::parse(read_file(out / "summary.json"));
+}
+} // namespace
+
+TEST(PhysicalScene, SettledFrictionHeatedScene) {
+    const nlohmann::json s = run("physical_small");
+    // Mass scaling: the compression wave crosses the body in 1/50 of the contact time.
+    EXPECT_NEAR(s["wave_transit_s"].get<double>(), 0.02 * 0.85e-3, 1e-12 * 0.85e-3);
+    // Settled: the workpiece carries the load when sliding starts.
+    EXPECT_GE(s["settle_workpiece_share"].get<double>(), 0.99);
+    EXPECT_LT(s["settle_residual"].get<double>(), 1e-3);
+    // Heat: (1 - R_w) times the applied friction's work, to 1e-6, none lost.
+    const double work = s["friction_work_J"], heat = s["friction_heat_J"];
+    const double dropped = s["friction_heat_dropped_J"];
+    std::printf("friction work %.6g J, heat %.6g J (dropped %.3g), (1 - R_w) = %.6f; kinetic "
+                "to elastic at most %.3g; contact period %.3g s against the wave's %.3g s\n",
+                work, heat, dropped, heat / work, s["kinetic_to_elastic_max"].get<double>(),
+                s["settle_contact_period_s"].get<double>(), s["wave_transit_s"].get<double>());
+    EXPECT_GT(work, 0.0);
+    EXPECT_NEAR(heat + dropped, 0.52 * work, 1e-6 * 0.52 * work);
+    EXPECT_EQ(dropped, 0.0);
+    EXPECT_LT(s["thermal_energy_balance_error"].get<double>(), 1e-4);
+    EXPECT_GT(s["peak_temperature_C"].get<double>(), 200.0);
+}
+
+TEST(PhysicalScene, ElementsPastMeltingLeaveTheBody) {
+    const nlohmann::json s = run("physical_melting", " --set material.melting_temperature=300");
+    const double melted = s["melted_elements"];
+    std::printf("melted %g elements; peak of the intact grain %.1f C, of the third body %.1f C\n",
+                melted, s["peak_grain_temperature_C"].get<double>(),
+                s["peak_third_body_temperature_C"].get<double>());
+    EXPECT_GT(melted, 0);
+    EXPECT_GE(s["third_body_count"].get<double>(), melted);
+    // Checked at every coupling boundary: no intact element stays above it.
+    EXPECT_LE(s["peak_grain_temperature_C"].get<double>(), 300.0);
+}
+
+TEST(PhysicalScene, MassScalingNoneIsTheRealDensity) {
+    const fs::path file = source_dir() / "tests/data/physical_small.toml";
+    const fs::path out = temp_dir("physical_none");
+    // Real density: a step some 4,000 times shorter; a few steps show the density.
+    const auto r = run_abrade("run " + file.string() + " -q -o " + out.string() +
+                              " --set micro.mass_scaling=none --set run.t_end=1e-9 "
+                              "--set 'effects.list=[\"beams\", \"plane_contact\", \"load\"]'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto s = nlohmann::json::parse(read_file(out / "summary.json"));
+    EXPECT_EQ(s["micro_density_kg_m3"].get<double>(), 3900.0);
+}
