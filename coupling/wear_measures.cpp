@@ -117,6 +117,16 @@ void WearMeasures::add_measures(nlohmann::json& m, core::Body& body) const {
     m["broken_beam_height_um"] = {
         {"median", quantile(0.5)}, {"p90", quantile(0.9)}, {"max", quantile(1.0)}};
     m["cracks_in_grain"] = cracks;
+    // Where the third body came from: the share that started (packed positions, the
+    // body on z = 0) below the wear height plus one mean element diameter.
+    if (third_count_ > 0) {
+        const double limit = height() + 2.0 * body.report.mean_radius;
+        Index below = 0;
+        for (const Index i : third)
+            if (body.elements.position[i].z() < limit) ++below;
+        m["third_body_from_the_contact_share"] =
+            static_cast<double>(below) / static_cast<double>(third.size());
+    }
     m["elements_without_beams"] = without_beams_;
     m["wear_volume_mm3"] = volume_ * 1e9;
     m["max_detached_height_um"] = 1e6 * max_height_;

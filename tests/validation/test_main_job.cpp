@@ -2,8 +2,9 @@
 // and its SG twin, settled, friction-heated, melting. What must hold: the workpiece
 // carries the load when sliding starts, the heat is (1 - R_w) times the applied
 // friction's work, the grain heats past 200 C and wears, SG wears less than WFA, and
-// no intact element stays above the melting point. The figures against the
-// tribometer are printed (docs/validation.md), not asserted.
+// no intact element stays above the melting point; without the friction's heat it
+// wears less than 5 % of that, without the workpiece nothing. The figures against
+// the tribometer are printed (docs/validation.md), not asserted.
 #include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -13,13 +14,17 @@ using namespace abrade::test;
 namespace fs = std::filesystem;
 
 namespace {
-nlohmann::json run(const char* name, double partition) {
+nlohmann::json summary_of(const char* name, const std::string& tag, const std::string& sets) {
     const fs::path file = source_dir() / "cases" / (std::string(name) + ".toml");
-    const fs::path out = temp_dir(name);
+    const fs::path out = temp_dir(name + tag);
     const auto r =
-        run_abrade("run " + file.string() + " -q --set output.vtk=false -o " + out.string());
+        run_abrade("run " + file.string() + " -q --set output.vtk=false -o " + out.string() + sets);
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    const auto s = nlohmann::json::parse(read_file(out / "summary.json"));
+    return nlohmann::json::parse(read_file(out / "summary.json"));
+}
+
+nlohmann::json run(const char* name, double partition) {
+    const auto s = summary_of(name, "", "");
     std::printf("%s: wear %.4g mm3, height %.3g um, peak grain %.0f C, third body %.0f C, "
                 "melted %d, friction work %.4g J, kinetic/elastic at most %.3g, contact period "
                 "%.3g ms, settled in %.1f s\n",
@@ -43,4 +48,25 @@ nlohmann::json run(const char* name, double partition) {
 TEST(MainJob, PhysicalSceneWfaAndSg) {
     const auto wfa = run("grain_coupled_wfa", 0.52), sg = run("grain_coupled_sg", 0.46);
     EXPECT_LT(sg["wear_volume_mm3"].get<double>(), wfa["wear_volume_mm3"].get<double>());
+    std::printf("third body from the contact (below the wear height + a diameter): WFA %.3f, "
+                "SG %.3f\n",
+                wfa["third_body_from_the_contact_share"].get<double>(),
+                sg["third_body_from_the_contact_share"].get<double>());
+    // Controls: without the friction's heat, and without the workpiece (no contact, no
+    // heat), the grain must wear far less, and nothing.
+    const auto cold = summary_of(
+        "grain_coupled_wfa", "_no_heat",
+        " --set 'effects.list=[\"beams\", \"failure\", \"plane_contact\", \"friction\", "
+        "\"pair_contact\", \"adhesion\", \"load\", \"settling\", \"conduction\", "
+        "\"convection\", \"contact_conduction\", \"melting\", \"temperature_stiffness\", "
+        "\"temperature_strength\"]'");
+    const auto loose =
+        summary_of("grain_coupled_wfa", "_no_workpiece",
+                   " --set 'effects.list=[\"beams\", \"failure\", \"pair_contact\", \"adhesion\", "
+                   "\"load\", \"conduction\", \"convection\", \"contact_conduction\", \"melting\", "
+                   "\"temperature_stiffness\", \"temperature_strength\"]'");
+    std::printf("controls: wear %.4g mm3 without heat, %.4g mm3 without the workpiece\n",
+                cold["wear_volume_mm3"].get<double>(), loose["wear_volume_mm3"].get<double>());
+    EXPECT_LT(cold["wear_volume_mm3"].get<double>(), 0.05 * wfa["wear_volume_mm3"].get<double>());
+    EXPECT_EQ(loose["wear_volume_mm3"].get<double>(), 0.0);
 }

@@ -118,6 +118,46 @@ TEST(CaseScenes, WedgeSplitsTheLoad) {
     EXPECT_NEAR(right, each, 1e-3 * each);
 }
 
+// A uniform disc source on a large body (cases/verification/disc_source.toml): the
+// mean temperature rise of the top-layer elements near the axis against Carslaw and
+// Jaeger's on-axis solution, averaged over the same elements' depths, at three times
+// once the diffusion length 2 sqrt(alpha t) spans some eight element radii (at 20 us,
+// four radii, the model reads +6.6 %: the heat enters the top layer's volume, not a
+// surface; docs/validation.md).
+TEST(CaseScenes, DiscSourceAgainstCarslawJaeger) {
+    const fs::path file = source_dir() / "cases/verification/disc_source.toml";
+    const fs::path out = temp_dir("disc_source");
+    const auto r = run_abrade("run " + file.string() + " -q -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto time = csv_column(out / "series.csv", "time_s");
+    const auto centre = csv_column(out / "series.csv", "centre.temperature_mean_C");
+    const core::CaseFile c = core::CaseFile::load(file);
+    core::Body body = core::pack(core::packing_params(c));
+    core::make_sets(c, body);
+    const double top = c.reals("body.size")[2], a = 40e-6, q = c.real("condition.disc_flux.flux");
+    const double k = c.reals("material.conductivity")[0];
+    const double alpha = k / (c.real("material.density") * c.reals("material.heat_capacity")[0]);
+    auto ierfc = [](double x) { return std::exp(-x * x) / std::sqrt(kPi) - x * std::erfc(x); };
+    const auto& set = body.sets.get("centre");
+    for (const double at : {40e-6, 70e-6, 100e-6}) {
+        size_t row = 0;
+        while (row + 1 < time.size() && time[row] < at - 1e-9)
+            ++row;
+        const double l = 2 * std::sqrt(alpha * time[row]);
+        double rise = 0.0;
+        for (const Index i : set) {
+            const double z = top - body.elements.position[i].z();
+            rise += q * l / k * (ierfc(z / l) - ierfc(std::sqrt(z * z + a * a) / l));
+        }
+        rise /= static_cast<double>(set.size());
+        const double model = centre[row] - c.real("thermal.initial_temperature");
+        std::printf("disc source at %.0f us: rise %.2f K under the centre, Carslaw-Jaeger %.2f K "
+                    "(%+.2f %%, %zu elements)\n",
+                    1e6 * time[row], model, rise, 100 * (model / rise - 1), set.size());
+        EXPECT_NEAR(model, rise, 0.05 * rise) << "t = " << time[row];
+    }
+}
+
 // The critical-step estimate as a case (cases/verification/critical_step.toml): a free
 // strained cube vibrates undamped. At half the estimate its kinetic energy never
 // exceeds the energy its beams held at the start (and, shared with the strain, comes
