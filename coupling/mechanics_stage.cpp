@@ -201,6 +201,7 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
     damping = std::move(kept);
     damping_energy_ = kept_energy;
     contacts->set_friction(true);
+    if (beams && !p.failure) beams->forget_overloads();
     load = full;
     forces(third); // at rest, with friction: what the first step starts from
     watch->set_stored_at_start(contacts->elastic_energy(s, beams.get()) +

@@ -128,6 +128,8 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
     if (!restarted) {
         if (s.mech) s.mech->start(s.wear->third());
         if (s.mech && s.mech->settling) {
+            // The beams settle with the strengths of the initial temperatures.
+            temperatures_to_beams(s);
             core::Progress settling("settling", io.quiet);
             std::function<void()> tear;
             if (s.failure && s.mech->settling->failure)

@@ -53,6 +53,12 @@ class CohesiveBeams final : public core::StateOwner {
     /// Breaks every intact beam with an end flagged in `ends` (an element that melted);
     /// returns them, sorted.
     std::vector<Index> break_beams_of(const std::vector<unsigned char>& ends, double time);
+    /// Forgets the beams add_forces found over their strength (while failure is off:
+    /// settling), so apply_failure breaks only what the next forces find.
+    void forget_overloads() {
+        for (auto& over : over_)
+            over.clear();
+    }
 
     /// Elastic energy stored in the intact beams in state s (computed on demand).
     double strain_energy(const ElementState& s) const;
