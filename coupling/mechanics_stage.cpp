@@ -213,6 +213,7 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
     const double touching = static_cast<double>(std::max<Index>(contacts->touching(), 1));
     r.contact_period = 2 * kPi * std::sqrt(mass / (touching * contact.stiffness));
     r.contact_radius = std::sqrt(contacts->touching_area() / kPi);
+    r.touching = static_cast<long>(contacts->touching());
     settled_ = r;
     return r;
 }
@@ -262,6 +263,7 @@ void MechanicsStage::save(core::StateWriter& out) const {
         out.real("settle_residual", settled_->residual);
         out.real("settle_contact_period", settled_->contact_period);
         out.real("settle_contact_radius", settled_->contact_radius);
+        out.real("settle_touching", static_cast<double>(settled_->touching));
     }
 }
 
@@ -276,7 +278,8 @@ void MechanicsStage::restore(const core::StateReader& in) {
                            in.real("settle_share"),
                            in.real("settle_residual"),
                            in.real("settle_contact_period"),
-                           in.real("settle_contact_radius")};
+                           in.real("settle_contact_radius"),
+                           static_cast<long>(in.real("settle_touching"))};
 }
 
 std::vector<core::StateOwner*> MechanicsStage::owners() {
@@ -312,7 +315,7 @@ void MechanicsStage::add_measures(nlohmann::json& m) const {
         m["settle_residual"] = settled_->residual;
         m["settle_contact_period_s"] = settled_->contact_period;
         m["settle_contact_radius_um"] = 1e6 * settled_->contact_radius;
-        m["settle_touching_elements"] = contacts->touching();
+        m["settle_touching_elements"] = settled_->touching;
     }
     if (rest_tolerance_ > 0) {
         m["at_rest"] = at_rest();

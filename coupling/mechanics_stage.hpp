@@ -56,6 +56,7 @@ class MechanicsStage final : public core::StateOwner {
         /// contact springs, the slowest mode of a settled grain.
         double contact_period = 0.0;
         double contact_radius = 0.0; ///< sqrt(patch / pi), the patch touching_area()
+        long touching = 0;           ///< elements touching the workpieces
     };
 
     /// After the effects: contacts, critical and chosen time step, guards.

@@ -6,8 +6,9 @@ Usage: /usr/bin/python3 viz/scripts/plot_results.py RESULTS_DIR [--out DIR]
 Reads RESULTS_DIR/series.csv and summary.json and writes, for the measures the
 run has: wear.png (wear volume over time, with the paper's points for WFA and SG),
 temperature.png (peak temperature and 200 C isotherm height over time),
-beams.png (broken beams and third-body elements over time), and, from results.h5
-when the run computed temperatures, profile.png (temperature along the grain axis,
+beams.png (broken beams and third-body elements over time), contact.png in a
+settled scene (the contact patch's radius and the touching elements over time),
+and, from results.h5 when the run computed temperatures, profile.png (temperature along the grain axis,
 z, at every output step: elements within two mean radii of the axis).
 """
 import argparse
@@ -88,6 +89,18 @@ def main():
         ax.legend()
         ax.grid(alpha=0.3)
         written.append(save(fig, out, "beams.png"))
+
+    if "contact_radius_um" in s:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ax.plot(t_ms, s["contact_radius_um"], color="C2", label="patch radius sqrt(sum pi R^2 / pi)")
+        ax.set_xlabel("time [ms]")
+        ax.set_ylabel("contact patch radius [$\\mu$m]", color="C2")
+        ax2 = ax.twinx()
+        ax2.plot(t_ms, s["touching_elements"], color="C7", lw=0.8, label="touching elements")
+        ax2.set_ylabel("touching elements", color="C7")
+        ax.grid(alpha=0.3)
+        ax.set_title(f"{name}: contact patch")
+        written.append(save(fig, out, "contact.png"))
 
     h5_path = os.path.join(a.results, "results.h5")
     if os.path.exists(h5_path):
