@@ -200,8 +200,8 @@ void HeatStage::track_peaks(const std::vector<unsigned char>& third) {
     const std::vector<double>& t = temperatures();
     const double last = network_->material().conductivity.temperatures().back();
     for (size_t e = 0; e < t.size(); ++e) {
-        (third[e] ? peak_third_ : peak_grain_) =
-            std::max(third[e] ? peak_third_ : peak_grain_, t[e]);
+        double& peak = third[e] ? peak_third_ : peak_grain_;
+        peak = std::max(peak, t[e]);
         if (t[e] > last) past_tables_[e] = 1;
     }
 }

@@ -27,12 +27,19 @@ double height(const core::Body& body) {
     return hi - lo;
 }
 
-double micro_density(const core::CaseFile& c, const core::Body& body) {
-    const std::string mode = c.string("micro.mass_scaling");
-    if (mode == "none") return c.real("material.density");
+double element_volume(const core::Body& body) {
     double volume = 0.0;
     for (Index i = 0; i < body.elements.size(); ++i)
         volume += body.elements.volume(i);
+    return volume;
+}
+
+constexpr unsigned char kTranslations = FixX | FixY | FixZ;
+
+double micro_density(const core::CaseFile& c, const core::Body& body) {
+    const std::string mode = c.string("micro.mass_scaling");
+    if (mode == "none") return c.real("material.density");
+    const double volume = element_volume(body);
     if (mode == "total_mass") return c.real("micro.total_mass") / volume;
     // wave: c = H / (f t_c) and rho_bulk = E / c^2, rho_bulk = rho_mu x fraction.
     const double t_c = c.real_if("micro.contact_time").value_or(c.real("run.t_end"));
@@ -44,10 +51,7 @@ double micro_density(const core::CaseFile& c, const core::Body& body) {
 
 MechanicsStage::MechanicsStage(const core::CaseFile& c, const core::Body& body)
     : rho_mu(micro_density(c, body)) {
-    double volume = 0.0;
-    for (Index i = 0; i < body.elements.size(); ++i)
-        volume += body.elements.volume(i);
-    const double bulk = rho_mu * volume / body.shape.volume();
+    const double bulk = rho_mu * element_volume(body) / body.shape.volume();
     wave_transit_s = height(body) / std::sqrt(c.reals("material.youngs_modulus").front() / bulk);
     mass_scaling_ = c.string("micro.mass_scaling");
     s = ElementState::at_rest(body.elements, rho_mu);
@@ -87,7 +91,8 @@ void MechanicsStage::finish(const core::CaseFile& c, const core::Body& body) {
     if (!set_forces.empty()) constant_load_ = load;
     escape.emplace(s.x, c.real("run.escape_distance"));
     if (rest_tolerance_ > 0 && loads == 0 &&
-        std::none_of(s.fixed.begin(), s.fixed.end(), [](unsigned char f) { return f & 7; }))
+        std::none_of(s.fixed.begin(), s.fixed.end(),
+                     [](unsigned char f) { return f & kTranslations; }))
         c.fail("run.rest_tolerance",
                "rest is judged against the reactions and loads: no condition holds a "
                "translation or loads the body");
@@ -110,7 +115,7 @@ double MechanicsStage::out_of_balance() const {
                 r[a] = free[a];
                 free[a] = 0.0;
             }
-        if (s.fixed[i] & 7) {
+        if (s.fixed[i] & kTranslations) {
             reaction += r.norm();
             ++held;
         }
