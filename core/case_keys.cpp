@@ -89,6 +89,18 @@ std::vector<KeySpec> make_keys() {
                  "Specific heat capacity c_p at material.temperatures."));
     positive(add("material.youngs_modulus", T::RealList, "Pa", "[385e9, 370e9, 343e9]",
                  "Macro Young's modulus at material.temperatures (temperature_stiffness)."));
+    range(add("material.poisson", T::Real, "-", "0.22",
+              "Macro Poisson's ratio of the grain (the Hertz figure of a settled grain)."),
+          0.0, 0.5);
+    add("material.expansion_temperatures", T::RealList, "degC", "[20.0, 1000.0]",
+        "Temperatures of the secant expansion table (effect thermal_expansion).");
+    add("material.expansion_coefficients", T::RealList, "1/K", "[7e-6, 9e-6]",
+        "Secant (mean) linear expansion coefficient from material.expansion_reference at "
+        "each material.expansion_temperatures entry, linear between. Default: dense "
+        "alumina as issue 19 states it (about 7e-6 near room temperature, 9e-6 at "
+        "1,000 C); not yet checked against a cited table.");
+    add("material.expansion_reference", T::Real, "degC", "20.0",
+        "The temperature at which the packed body is free of thermal strain.");
     add("material.melting_temperature", T::Real, "degC", "2072.0",
         "Alumina's melting point (effect melting).");
     positive(add("material.density", T::Real, "kg/m3", "3900.0",
@@ -192,6 +204,12 @@ std::vector<KeySpec> make_keys() {
                  "R_ps: F = p_r pi R_ps^2 (default: the radius of the body's flat top)."));
     positive(add("workpiece.speed", T::Real, "m/s", "30.0",
                  "Sliding speed s (friction power, friction_heating)."));
+    positive(add("workpiece.youngs_modulus", T::Real, "Pa", "210e9",
+                 "The workpiece's Young's modulus (hardened steel), for the Hertz figure of a "
+                 "settled grain."));
+    range(add("workpiece.poisson", T::Real, "-", "0.3",
+              "The workpiece's Poisson's ratio, for the Hertz figure."),
+          0.0, 0.5);
     add("workpiece.sliding_direction", T::RealList, "-", "[1.0, 0.0, 0.0]",
         "Direction the workpiece slides in, [x, y, 0] in its plane z = 0 (normalised); "
         "friction acts along it.");

@@ -122,11 +122,13 @@ void add_scene_keys(KeyTable& t) {
     add("measure.*.quantities", T::StringList, "-", "[\"displacement\"]",
         "Series of the set's mean, min and max (force also its sum) per component, of its "
         "temperature, its temperature gradient along z (least squares) and the heat conducted "
-        "into it (W), its strain (per axis the least-squares slope of the displacement against "
-        "the start position, NAME.strain_xx, _yy, _zz): columns NAME.quantity_axis_stat in "
-        "series.csv and results.h5.")
-        .choices = {"displacement",         "force",   "heat_flow", "strain", "temperature",
-                    "temperature_gradient", "velocity"};
+        "into it (W), its strain (the diagonal of the displacement gradient, u = a + G X fitted "
+        "by least squares over the set: NAME.strain_xx, _yy, _zz), and the axial stress E (L - L0) "
+        "/ "
+        "L0 of the intact beams joining two of its elements (beam_stress, mean, min, max, "
+        "Pa; tension > 0): columns NAME.quantity_axis_stat in series.csv and results.h5.")
+        .choices = {"beam_stress", "displacement",         "force",   "heat_flow", "strain",
+                    "temperature", "temperature_gradient", "velocity"};
 }
 
 } // namespace abrade::core

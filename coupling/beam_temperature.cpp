@@ -26,10 +26,21 @@ void BeamTemperature::set_strength_table(const core::CaseFile& c) {
     constant_ = c.real("micro.failure_constant");
 }
 
+void BeamTemperature::set_expansion_table(const core::CaseFile& c, std::vector<double> rest) {
+    alpha_.emplace(kelvin(c.reals("material.expansion_temperatures")),
+                   c.reals("material.expansion_coefficients"));
+    t_ref_ = c.real("material.expansion_reference") + kZeroCelsius;
+    rest_ = std::move(rest);
+}
+
 void BeamTemperature::apply(mechanics::CohesiveBeams& beams,
                             const std::vector<double>& temp) const {
     for (Index k = 0; k < beams.size(); ++k) {
-        const double tk = 0.5 * (temp[beams.first()[k]] + temp[beams.second()[k]]);
+        const double ti = temp[beams.first()[k]], tj = temp[beams.second()[k]];
+        const double tk = 0.5 * (ti + tj);
+        if (alpha_)
+            beams.set_rest_length(k, rest_[k] *
+                                         (1.0 + 0.5 * (thermal_strain(ti) + thermal_strain(tj))));
         if (e_macro_) beams.set_youngs_modulus(k, e_room_ * (*e_macro_)(tk) / (*e_macro_)(t_room_));
         if (sigma_) {
             const double sf = (*sigma_)(tk);

@@ -2,7 +2,11 @@
 // Temperature to beam properties (MODEL.md section 4, continuous mode): each beam
 // takes the mean temperature of its two ends; E_mu follows the macro modulus table
 // (E_mu(T) = E_mu(T0) E(T) / E(T0), effect temperature_stiffness) and the strength
-// C sigma_f(T) its table (effect temperature_strength; inf: unbreakable).
+// C sigma_f(T) its table (effect temperature_strength; inf: unbreakable). Effect
+// thermal_expansion sets each beam's free length: L0(T) = L0_packed (1 + (eps(T_i) +
+// eps(T_j)) / 2), eps(T) = alpha_s(T) (T - T_ref) with alpha_s the secant coefficient
+// from T_ref: the mean of the ends' thermal strains, the trapezoid rule of the
+// strain along a beam whose temperature runs linearly between its ends.
 #include "core/case_file.hpp"
 #include "mechanics/cohesive_beams.hpp"
 #include "thermal/property_table.hpp"
@@ -15,12 +19,18 @@ class BeamTemperature {
   public:
     void set_stiffness_table(const core::CaseFile& c);
     void set_strength_table(const core::CaseFile& c);
-    bool active() const { return e_macro_ || sigma_.has_value(); }
+    /// rest: the beams' packed rest lengths, the lengths at material.expansion_reference.
+    void set_expansion_table(const core::CaseFile& c, std::vector<double> rest);
+    bool active() const { return e_macro_ || sigma_ || alpha_; }
+    bool expands() const { return alpha_.has_value(); }
+    /// The free thermal strain at temperature t (K) of effect thermal_expansion.
+    double thermal_strain(double t) const { return (*alpha_)(t) * (t - t_ref_); }
     void apply(mechanics::CohesiveBeams& beams, const std::vector<double>& temperature) const;
 
   private:
-    std::optional<thermal::PropertyTable> e_macro_, sigma_;
-    double e_room_ = 0.0, t_room_ = 0.0, constant_ = 1.0;
+    std::optional<thermal::PropertyTable> e_macro_, sigma_, alpha_;
+    double e_room_ = 0.0, t_room_ = 0.0, constant_ = 1.0, t_ref_ = 0.0;
+    std::vector<double> rest_; ///< m, packed rest length per beam
 };
 
 } // namespace abrade::coupling

@@ -2,6 +2,8 @@
 
 #include "coupling/scene.hpp"
 
+#include <cmath>
+
 namespace abrade::coupling {
 
 using namespace mechanics;
@@ -74,6 +76,16 @@ void build_settling(Scene& s) {
     p.share = s.c.real("settle.share");
     p.failure = s.c.boolean("settle.failure");
     p.check_interval = s.c.integer("settle.check_interval");
+    // Hertz: a = (3 F R / 4 E*)^(1/3), 1 / E* = (1 - nu1^2) / E1 + (1 - nu2^2) / E2.
+    const auto kind = s.body.shape.kind;
+    if (s.mech->total_load > 0 &&
+        (kind == core::ShapeKind::HalfSphere || kind == core::ShapeKind::Cap ||
+         kind == core::ShapeKind::Sphere)) {
+        const double n1 = s.c.real("material.poisson"), n2 = s.c.real("workpiece.poisson");
+        const double e_star = 1.0 / ((1 - n1 * n1) / s.c.reals("material.youngs_modulus").front() +
+                                     (1 - n2 * n2) / s.c.real("workpiece.youngs_modulus"));
+        p.hertz_radius = std::cbrt(3.0 * s.mech->total_load * s.body.shape.radius / (4.0 * e_star));
+    }
     s.mech->settling = p;
 }
 
@@ -111,6 +123,13 @@ void build_temperature_stiffness(Scene& s) {
 }
 void build_temperature_strength(Scene& s) {
     s.beam_temperature.set_strength_table(s.c);
+}
+void build_thermal_expansion(Scene& s) {
+    const mechanics::CohesiveBeams& b = *s.mech->beams;
+    std::vector<double> rest(static_cast<size_t>(b.size()));
+    for (Index k = 0; k < b.size(); ++k)
+        rest[static_cast<size_t>(k)] = b.rest_length(k);
+    s.beam_temperature.set_expansion_table(s.c, std::move(rest));
 }
 
 } // namespace abrade::coupling

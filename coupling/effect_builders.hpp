@@ -23,5 +23,6 @@ void build_friction_heating(Scene& s);
 void build_contact_conduction(Scene& s);
 void build_temperature_stiffness(Scene& s);
 void build_temperature_strength(Scene& s);
+void build_thermal_expansion(Scene& s);
 
 } // namespace abrade::coupling

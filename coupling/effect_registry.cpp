@@ -42,6 +42,16 @@ void check_temperature_strength(const core::CaseFile& c, const core::Shape&) {
             c.fail("micro.failure_stress_temperatures", "temperatures must increase");
 }
 
+void check_thermal_expansion(const core::CaseFile& c, const core::Shape&) {
+    const auto t = c.reals("material.expansion_temperatures");
+    if (c.reals("material.expansion_coefficients").size() != t.size())
+        c.fail("material.expansion_coefficients",
+               "expected one value per material.expansion_temperatures entry");
+    for (size_t k = 1; k < t.size(); ++k)
+        if (!(t[k] > t[k - 1]))
+            c.fail("material.expansion_temperatures", "temperatures must increase");
+}
+
 const char* const kHeatNowhere = "heat has nowhere to go";
 const char* const kTemperatures = "it needs the elements' temperatures";
 
@@ -193,14 +203,16 @@ std::vector<Effect> make_registry() {
          true,
          build_friction_heating});
     add({"melting",
-         "a grain element past material.melting_temperature leaves the body as third body "
-         "(its beams break) at the next coupling boundary",
+         "at each coupling boundary, a grain element past material.melting_temperature "
+         "leaves the body as third body (its beams break), and a third-body element past it "
+         "is carried off by the workpiece as a molten film: removed from the scene (no "
+         "contact, no motion), its volume still worn",
          "coupling",
          {{"beams", "an element leaves the body by its beams"},
           {"conduction", "melting follows the temperatures"}},
          {},
          {"material.melting_temperature"},
-         "the count of melted elements",
+         "the counts of melted and carried-off elements",
          true,
          build_melting});
     add({"contact_conduction",
@@ -235,6 +247,18 @@ std::vector<Effect> make_registry() {
          true,
          build_temperature_strength,
          check_temperature_strength});
+    add({"thermal_expansion",
+         "each beam's free length follows the thermal strain of its ends (secant "
+         "alpha(T) from material.expansion_reference); elements keep their size",
+         "coupling",
+         {{"beams", "it sets the beams' rest length"}, {"conduction", kTemperatures}},
+         {{"two_zone", "the two-zone mode has no temperatures"}},
+         {"material.expansion_temperatures", "material.expansion_coefficients",
+          "material.expansion_reference"},
+         "the beams' rest lengths",
+         true,
+         build_thermal_expansion,
+         check_thermal_expansion});
     // Conditions on a set ([condition.NAME], type = the name).
     auto condition = [&add](std::string name, std::string doc, std::string room,
                             std::vector<EffectLink> needs, std::vector<std::string> keys,

@@ -1,5 +1,6 @@
 #include "coupling/heat_stage.hpp"
 
+#include "mechanics/element_state.hpp"
 #include "thermal/explicit_solver.hpp"
 #include "thermal/imposed_flux.hpp"
 
@@ -196,10 +197,12 @@ void HeatStage::set_contact_forces(const std::vector<double>& fn) {
     if (auto* s = network_->source<thermal::ContactFlux>()) s->update(fn);
 }
 
-void HeatStage::track_peaks(const std::vector<unsigned char>& third) {
+void HeatStage::track_peaks(const std::vector<unsigned char>& third,
+                            const std::vector<unsigned char>& fixed) {
     const std::vector<double>& t = temperatures();
     const double last = network_->material().conductivity.temperatures().back();
     for (size_t e = 0; e < t.size(); ++e) {
+        if (mechanics::removed(fixed[e])) continue; // reported by the wear at its removal
         double& peak = third[e] ? peak_third_ : peak_grain_;
         peak = std::max(peak, t[e]);
         if (t[e] > last) past_tables_[e] = 1;

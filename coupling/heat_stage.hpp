@@ -57,8 +57,10 @@ class HeatStage final : public core::StateOwner {
     void set_friction_work(const std::vector<double>& work, double t);
     /// At a coupling boundary of a scene with a third body: the peaks over the intact
     /// grain and over the third body, and the elements past the tables' last
-    /// temperature (held at its properties there).
-    void track_peaks(const std::vector<unsigned char>& third);
+    /// temperature (held at its properties there). fixed: the elements' held degrees
+    /// of freedom; those removed from the scene (carried off) are left out.
+    void track_peaks(const std::vector<unsigned char>& third,
+                     const std::vector<unsigned char>& fixed);
     /// Before the run (a scene with mechanics): track_peaks will be called.
     void enable_peak_tracking() { past_tables_.assign(temperatures().size(), 0); }
     void set_contacts(const std::vector<thermal::ThermalNetwork::ContactPair>& pairs);

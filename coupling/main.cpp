@@ -9,10 +9,35 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <unistd.h>
+
+namespace {
+// libgomp reads its wait policy from the environment when it loads, before main, so
+// a run that finds none set starts itself again with passive waiting: threads that
+// wait at a barrier sleep at once instead of spinning about a millisecond. With
+// libgomp's spin, two threads on a machine where another process holds a core wait
+// their turn at every barrier (measured up to 44 times slower than one thread; two
+// to three times on the two-zone case), passive waiting costs an idle machine about
+// 4 % of the mechanical step (docs/speed.md). OMP_WAIT_POLICY or GOMP_SPINCOUNT set
+// by the user are kept as they are: OMP_WAIT_POLICY=active spins again.
+void passive_wait_by_default(char** argv) {
+    if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
+    // The program's own path, so that it keeps its name in ps and top.
+    char self[4096];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n <= 0) return; // no /proc: go on with libgomp's default
+    self[n] = '\0';
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv(self, argv);
+    unsetenv("OMP_WAIT_POLICY"); // not re-executed: as it was
+}
+} // namespace
 
 int main(int argc, char** argv) {
+    passive_wait_by_default(argv);
     CLI::App app{"abrade: coupled thermo-mechanical DEM of abrasive wear"};
     app.set_version_flag("--version", std::string("abrade ") + ABRADE_VERSION);
     app.require_subcommand(1);

@@ -105,6 +105,7 @@ double MechanicsStage::out_of_balance() const {
     double worst = 0.0, reaction = 0.0;
     long held = 0;
     for (Index i = 0; i < s.size(); ++i) {
+        if (removed(s.fixed[i])) continue;
         if (load[i] != Vec3::Zero()) {
             reaction += load[i].norm();
             ++held;
@@ -223,6 +224,13 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
     return r;
 }
 
+void MechanicsStage::beams_changed_at_start() {
+    if (!beams) return;
+    const double e = beams->strain_energy(s);
+    watch->set_stored_at_start(watch->stored_at_start() - beam_energy0_ + e);
+    beam_energy0_ = e;
+}
+
 std::vector<double> MechanicsStage::take_friction_work() {
     std::vector<double> out(friction_work_.size(), 0.0);
     out.swap(friction_work_);
@@ -248,11 +256,30 @@ void MechanicsStage::step(long step, double t, const std::vector<unsigned char>&
     }
 }
 
-void MechanicsStage::after_step(long step, double t) {
+void MechanicsStage::after_step(long step, double t, const std::vector<unsigned char>& third) {
     double moving = 0.0; // what the prescribed velocities put in
     for (const PrescribedVelocity& v : velocities)
         moving += v.power(s);
-    watch->check(step, t, step % 10 == 0 || step == n_steps, s, load, beams.get(), moving);
+    const bool energy = step % 10 == 0 || step == n_steps;
+    const double strain = watch->check(step, t, energy, s, load, beams.get(), moving);
+    // A grain on a workpiece: its own motion apart from the third body's.
+    if (energy && laws.plane) {
+        double grain = 0.0, torn = 0.0, mass = 0.0;
+        Vec3 momentum = Vec3::Zero();
+        for (Index i = 0; i < s.size(); ++i) {
+            const double k =
+                0.5 * s.mass[i] * s.v[i].squaredNorm() + 0.5 * s.inertia[i] * s.w[i].squaredNorm();
+            if (!third.empty() && third[i]) {
+                torn += k;
+            } else {
+                grain += k;
+                momentum += s.mass[i] * s.v[i];
+                mass += s.mass[i];
+            }
+        }
+        const double rigid = mass > 0 ? 0.5 * momentum.squaredNorm() / mass : 0.0;
+        watch->note_grain(grain, rigid, strain + contacts->stored_energy(s, beams.get()), torn);
+    }
     escape->apply(s);
 }
 
@@ -300,7 +327,7 @@ void MechanicsStage::add_measures(nlohmann::json& m) const {
     m["escaped_elements"] = escape->count();
     m["escaped_kinetic_energy_J"] = escape->energy();
     m["contact_energy_at_start_J"] = watch->stored_at_start() - beam_energy0_;
-    if (strained_) m["beam_energy_at_start_J"] = beam_energy0_;
+    if (strained_ || beam_energy0_ > 0) m["beam_energy_at_start_J"] = beam_energy0_;
     m["dt_s"] = dt;
     m["dt_critical_estimate_s"] = crit.dt;
     m["steps_planned"] = n_steps;
@@ -308,6 +335,11 @@ void MechanicsStage::add_measures(nlohmann::json& m) const {
     m["mass_scaling"] = mass_scaling_;
     m["wave_transit_s"] = wave_transit_s;
     m["kinetic_to_elastic_max"] = watch->kinetic_to_elastic_max();
+    if (laws.plane) {
+        m["grain_kinetic_to_elastic_max"] = watch->grain_kinetic_to_elastic_max();
+        m["grain_internal_kinetic_to_elastic_max"] = watch->grain_internal_kinetic_to_elastic_max();
+        m["third_body_kinetic_max_J"] = watch->third_body_kinetic_max();
+    }
     m["load_N"] = total_load;
     m["contact_rebuilds"] = contacts->rebuilds();
     if (damping) m["damping_energy_J"] = damping_energy_;
@@ -321,6 +353,11 @@ void MechanicsStage::add_measures(nlohmann::json& m) const {
         m["settle_contact_period_s"] = settled_->contact_period;
         m["settle_contact_radius_um"] = 1e6 * settled_->contact_radius;
         m["settle_touching_elements"] = settled_->touching;
+        if (settling->hertz_radius > 0) {
+            m["hertz_contact_radius_um"] = 1e6 * settling->hertz_radius;
+            m["settle_contact_radius_over_hertz"] =
+                settled_->contact_radius / settling->hertz_radius;
+        }
     }
     if (rest_tolerance_ > 0) {
         m["at_rest"] = at_rest();

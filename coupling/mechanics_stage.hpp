@@ -45,6 +45,9 @@ class MechanicsStage final : public core::StateOwner {
         double ramp_time = 0.0, damping = 0.7, tolerance = 1e-3, share = 0.99, max_time = 0.0;
         bool failure = false;
         long check_interval = 100;
+        /// Hertz's contact radius of the body's sphere on the workpiece under the load
+        /// (real moduli), m; 0 when the body is not round.
+        double hertz_radius = 0.0;
     };
     std::optional<Settling> settling;
     struct Settled {
@@ -67,6 +70,10 @@ class MechanicsStage final : public core::StateOwner {
     /// the body is not settled by settling->max_time. tear_off, when given, runs
     /// after every step (settle.failure).
     Settled settle(const std::vector<unsigned char>& third, const std::function<void()>& tear_off);
+    /// After the start's temperatures set the beams (thermal_expansion: a body off its
+    /// reference temperature starts with strained beams): their energy counts as held
+    /// at the start.
+    void beams_changed_at_start();
     /// Effect friction_heating: from now on every step adds the plane friction's work
     /// on each element (J) for take_friction_work.
     void track_friction_work() { friction_work_.assign(s.size(), 0.0); }
@@ -76,8 +83,9 @@ class MechanicsStage final : public core::StateOwner {
     double friction_work() const { return friction_work_total_; }
     /// One step to time t: kick, drift, forces, kick.
     void step(long step, double t, const std::vector<unsigned char>& third);
-    /// After the step and the coupling: energy watch, escapes.
-    void after_step(long step, double t);
+    /// After the step and the coupling: energy watch (with the grain apart from the
+    /// third body), escapes.
+    void after_step(long step, double t, const std::vector<unsigned char>& third);
 
     mechanics::ElementState s;
     std::unique_ptr<mechanics::WearContacts> contacts;
@@ -111,7 +119,7 @@ class MechanicsStage final : public core::StateOwner {
     std::vector<double> friction_work_; ///< J per element since the last take (if tracked)
     double friction_work_total_ = 0.0;
     bool strained_ = false;     ///< initial.strain given
-    double beam_energy0_ = 0.0; ///< J the strained start holds in its beams
+    double beam_energy0_ = 0.0; ///< J the start holds in its beams (strain, expansion)
     /// The set forces at time t on top of the constant load.
     void update_load(double t);
     std::vector<Vec3> constant_load_;

@@ -164,7 +164,8 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
     }
     if (s.heat && s.mech) s.heat->enable_peak_tracking();
     if (!c.names("measure").empty()) {
-        s.measures.emplace(c, body, s.mech.has_value(), s.heat.has_value());
+        s.measures.emplace(c, body, s.mech.has_value(), s.heat.has_value(),
+                           s.mech ? s.mech->beams.get() : nullptr);
         s.start_positions = body.elements.position;
     }
     publish(s);

@@ -142,6 +142,7 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
         heat_from_contacts(s);
         conduct_contacts(s);
         temperatures_to_beams(s);
+        if (s.mech && s.beam_temperature.expands()) s.mech->beams_changed_at_start();
         output(s, 0.0);
     }
     core::Progress progress("run", io.quiet);
@@ -170,9 +171,9 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
                 s.heat->advance(t);
                 if (s.mech) {
                     if (s.melting > 0)
-                        s.wear->melt(*s.mech->beams, s.mech->s.fixed, s.heat->temperatures(),
-                                     s.melting, t);
-                    s.heat->track_peaks(s.wear->third());
+                        s.wear->melt(*s.mech->beams, s.mech->s, s.heat->temperatures(), s.melting,
+                                     t);
+                    s.heat->track_peaks(s.wear->third(), s.mech->s.fixed);
                     heat_from_contacts(s);
                     conduct_contacts(s);
                     s.heat->reinit(); // the sources jumped: restart the BDF history
@@ -180,7 +181,7 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
                 temperatures_to_beams(s);
                 s.heat->add_wall_s(seconds_since(t0));
             }
-            if (s.mech) s.mech->after_step(step, t);
+            if (s.mech) s.mech->after_step(step, t, s.wear->third());
             const bool out_now =
                 t >= static_cast<double>(s.next_output) * dt_out - 0.5 * s.dt || step == s.n_steps;
             // A stop request waits for the coupling boundary, where the state is whole.

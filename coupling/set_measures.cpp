@@ -1,5 +1,8 @@
 #include "coupling/set_measures.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <limits>
 
@@ -24,13 +27,44 @@ template <class X, class Y> double slope(const std::vector<Index>& set, X x, Y y
     const double den = n * sxx - sx * sx;
     return den != 0 ? (n * sxy - sx * sy) / den : 0.0;
 }
+// The set's stretch: u = a + G X fitted by least squares in all three start
+// coordinates at once, F = I + G, and the diagonal of U - I from F = R U (polar
+// decomposition), so that a rigid rotation of the set (local damping does not keep
+// the angular momentum) leaves it unchanged. A fit of each component against its own
+// axis alone picks up the rotation through the set's correlation of X with Y, and
+// the diagonal of G its square (measured: 1e-7 and 5e-9 of strain on a freely
+// expanding cube).
+Vec3 strain_diagonal(const std::vector<Index>& set, const std::vector<Vec3>& x0,
+                     const std::vector<Vec3>& x) {
+    // Centred about the set's mean start position, for a well-conditioned fit.
+    Vec3 mean = Vec3::Zero(), umean = Vec3::Zero();
+    for (const Index i : set) {
+        mean += x0[i];
+        umean += x[i] - x0[i];
+    }
+    mean /= static_cast<double>(set.size());
+    umean /= static_cast<double>(set.size());
+    Eigen::Matrix3d xx = Eigen::Matrix3d::Zero(), ux = Eigen::Matrix3d::Zero();
+    for (const Index i : set) {
+        const Vec3 d = x0[i] - mean, u = x[i] - x0[i] - umean;
+        xx += d * d.transpose();
+        ux += u * d.transpose();
+    }
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(xx);
+    if (!lu.isInvertible()) return Vec3::Zero();
+    const Eigen::Matrix3d g = lu.solve(ux.transpose()).transpose(); // G = UX^T (XX^T)^-1
+    const Eigen::Matrix3d f = Eigen::Matrix3d::Identity() + g;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> c(f.transpose() * f);
+    return (c.operatorSqrt() - Eigen::Matrix3d::Identity()).diagonal();
+}
 bool thermal(const std::string& q) {
     return q == "temperature" || q == "temperature_gradient" || q == "heat_flow";
 }
 } // namespace
 
 SetMeasures::SetMeasures(const core::CaseFile& c, const core::Body& body, bool has_mechanics,
-                         bool has_heat) {
+                         bool has_heat, const mechanics::CohesiveBeams* beams)
+    : beams_(beams) {
     for (const std::string& name : c.names("measure")) {
         const std::string k = "measure." + name + ".";
         if (!c.has(k + "set")) c.fail(k + "quantities", "measure '" + name + "' needs a set");
@@ -43,8 +77,22 @@ SetMeasures::SetMeasures(const core::CaseFile& c, const core::Body& body, bool h
             if (heat ? !has_heat : !has_mechanics)
                 c.fail(k + "quantities", "the scene computes no " + x +
                                              (heat ? " (no conduction)" : " (no mechanics)"));
+            if (x == "beam_stress" && !beams)
+                c.fail(k + "quantities", "the scene has no beams (effect beams)");
         }
-        measures_.push_back({name, body.sets.get(set), q});
+        Measure m{name, body.sets.get(set), q, {}};
+        if (beams && std::find(q.begin(), q.end(), "beam_stress") != q.end()) {
+            std::vector<unsigned char> in(static_cast<size_t>(body.elements.size()), 0);
+            for (const Index i : m.set)
+                in[static_cast<size_t>(i)] = 1;
+            for (Index b = 0; b < beams->size(); ++b)
+                if (in[static_cast<size_t>(beams->first()[b])] &&
+                    in[static_cast<size_t>(beams->second()[b])])
+                    m.beams.push_back(b);
+            if (m.beams.empty())
+                c.fail(k + "quantities", "no beam joins two elements of set '" + set + "'");
+        }
+        measures_.push_back(std::move(m));
     }
 }
 
@@ -56,6 +104,11 @@ std::vector<core::SeriesColumn> SetMeasures::columns() const {
             if (q == "strain") {
                 for (const char* a : {"xx", "yy", "zz"})
                     out.push_back({base + "_" + a, "-", base + "_" + a});
+                continue;
+            }
+            if (q == "beam_stress") {
+                for (const char* stat : {"mean", "min", "max"})
+                    out.push_back({base + "_" + stat, "Pa", base + "_" + stat + "_Pa"});
                 continue;
             }
             if (q == "temperature_gradient" || q == "heat_flow") {
@@ -94,11 +147,27 @@ void SetMeasures::add_row(std::vector<double>& row, const mechanics::ElementStat
                     [&](Index i) { return (*temp)[i]; }));
                 continue;
             }
+            if (q == "beam_stress") {
+                // Axial stress E (L - L0) / L0 of the intact beams inside the set.
+                double sum = 0.0, lo = kInf, hi = -kInf;
+                Index n = 0;
+                for (const Index b : m.beams) {
+                    if (beams_->broken()[b]) continue;
+                    const double l = (s->x[beams_->second()[b]] - s->x[beams_->first()[b]]).norm();
+                    const double l0 = beams_->rest_length(b);
+                    const double sigma = beams_->youngs_modulus()[b] * (l - l0) / l0;
+                    sum += sigma;
+                    lo = std::min(lo, sigma);
+                    hi = std::max(hi, sigma);
+                    ++n;
+                }
+                if (n == 0) lo = hi = 0.0;
+                row.insert(row.end(), {n > 0 ? sum / static_cast<double>(n) : 0.0, lo, hi});
+                continue;
+            }
             if (q == "strain") {
-                for (int a = 0; a < 3; ++a)
-                    row.push_back(slope(
-                        m.set, [&](Index i) { return x0[i][a]; },
-                        [&](Index i) { return s->x[i][a] - x0[i][a]; }));
+                const Vec3 e = strain_diagonal(m.set, x0, s->x);
+                row.insert(row.end(), {e.x(), e.y(), e.z()});
                 continue;
             }
             if (q == "temperature") {

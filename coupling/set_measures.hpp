@@ -11,7 +11,9 @@
 #include "core/series_table.hpp"
 #include "mechanics/element_state.hpp"
 
+#include "mechanics/cohesive_beams.hpp"
 #include <functional>
+
 #include <vector>
 
 namespace abrade::coupling {
@@ -20,7 +22,9 @@ class SetMeasures {
   public:
     /// has_mechanics, has_heat: what the scene computes; a quantity it does not is
     /// refused at the measure's line.
-    SetMeasures(const core::CaseFile& c, const core::Body& body, bool has_mechanics, bool has_heat);
+    /// beams: the scene's cohesive beams (null without), for beam_stress.
+    SetMeasures(const core::CaseFile& c, const core::Body& body, bool has_mechanics, bool has_heat,
+                const mechanics::CohesiveBeams* beams);
     std::vector<core::SeriesColumn> columns() const;
     /// x0: positions at the start; s, temperature: null when the scene has none.
     /// heat_into: the power conducted into a set (null without heat).
@@ -35,8 +39,10 @@ class SetMeasures {
         std::string name;
         std::vector<Index> set;
         std::vector<std::string> quantities;
+        std::vector<Index> beams; ///< with both ends in the set (beam_stress)
     };
     std::vector<Measure> measures_;
+    const mechanics::CohesiveBeams* beams_ = nullptr;
 };
 
 } // namespace abrade::coupling

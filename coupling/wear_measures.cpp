@@ -38,8 +38,10 @@ void WearMeasures::tear_off(mechanics::CohesiveBeams& beams, std::vector<unsigne
     account(beams.apply_failure(t), beams, fixed, t);
 }
 
-Index WearMeasures::melt(mechanics::CohesiveBeams& beams, std::vector<unsigned char>& fixed,
+Index WearMeasures::melt(mechanics::CohesiveBeams& beams, mechanics::ElementState& s,
                          const std::vector<double>& temperature, double melting, double t) {
+    using namespace mechanics;
+    std::vector<unsigned char>& fixed = s.fixed;
     std::vector<unsigned char> molten(temperature.size(), 0);
     Index count = 0;
     for (size_t e = 0; e < temperature.size(); ++e)
@@ -49,9 +51,19 @@ Index WearMeasures::melt(mechanics::CohesiveBeams& beams, std::vector<unsigned c
             // A rattler of the packing has no beam to lose: it leaves as it is.
             if (!had_beams_[e]) make_third(static_cast<Index>(e), fixed, t);
         }
-    if (count == 0) return 0;
-    account(beams.break_beams_of(molten, t), beams, fixed, t);
+    if (count > 0) account(beams.break_beams_of(molten, t), beams, fixed, t);
     melted_ += count;
+    // Molten third body does not stay between grain and workpiece: the workpiece
+    // smears it off. Without this it keeps taking friction heat with nowhere to
+    // conduct it (measured: 21,000 C).
+    for (size_t e = 0; e < temperature.size(); ++e)
+        if (third_[e] && !removed(fixed[e]) && temperature[e] > melting) {
+            fixed[e] = FixX | FixY | FixZ | FixRotation | Removed;
+            s.v[e].setZero();
+            s.w[e].setZero();
+            ++carried_off_;
+            carried_off_hottest_ = std::max(carried_off_hottest_, temperature[e]);
+        }
     return count;
 }
 
@@ -134,6 +146,8 @@ void WearMeasures::add_measures(nlohmann::json& m, core::Body& body) const {
     m["third_body_count"] = third_count_;
     m["broken_beams"] = broken_;
     m["melted_elements"] = melted_;
+    m["carried_off_elements"] = carried_off_;
+    if (carried_off_ > 0) m["carried_off_hottest_C"] = carried_off_hottest_ - kZeroCelsius;
 }
 
 void WearMeasures::save(core::StateWriter& out) const {
@@ -145,6 +159,8 @@ void WearMeasures::save(core::StateWriter& out) const {
     out.count("third_count", third_count_);
     out.count("broken_count", broken_);
     out.count("melted_count", melted_);
+    out.count("carried_off_count", carried_off_);
+    out.real("carried_off_hottest", carried_off_hottest_);
 }
 
 void WearMeasures::restore(const core::StateReader& in) {
@@ -160,6 +176,8 @@ void WearMeasures::restore(const core::StateReader& in) {
     third_count_ = static_cast<Index>(in.count("third_count"));
     broken_ = static_cast<Index>(in.count("broken_count"));
     melted_ = static_cast<Index>(in.count("melted_count"));
+    carried_off_ = static_cast<Index>(in.count("carried_off_count"));
+    carried_off_hottest_ = in.real("carried_off_hottest");
 }
 
 } // namespace abrade::coupling

@@ -22,10 +22,14 @@ class WearMeasures final : public core::StateOwner {
     /// body (and free: the load's holds no longer apply).
     void tear_off(mechanics::CohesiveBeams& beams, std::vector<unsigned char>& fixed, double t);
     /// Effect melting: every grain element above `melting` (K) leaves the body as third
-    /// body, its beams broken; returns how many did now.
-    Index melt(mechanics::CohesiveBeams& beams, std::vector<unsigned char>& fixed,
+    /// body, its beams broken; then every third-body element above it (those just made
+    /// too) is carried off by the workpiece as a molten film: removed from the scene
+    /// (mechanics::Removed), its volume still worn. Returns how many grain elements
+    /// melted now.
+    Index melt(mechanics::CohesiveBeams& beams, mechanics::ElementState& s,
                const std::vector<double>& temperature, double melting, double t);
     Index melted() const { return melted_; }
+    Index carried_off() const { return carried_off_; }
     /// 1 for third-body elements.
     const std::vector<unsigned char>& third() const { return third_; }
     double volume() const { return volume_; }
@@ -50,7 +54,8 @@ class WearMeasures final : public core::StateOwner {
     std::vector<unsigned char> third_, had_beams_;
     std::vector<int> intact_;
     double volume_ = 0.0, onset_ = -1.0, max_height_ = 0.0;
-    Index third_count_ = 0, broken_ = 0, without_beams_ = 0, melted_ = 0;
+    Index third_count_ = 0, broken_ = 0, without_beams_ = 0, melted_ = 0, carried_off_ = 0;
+    double carried_off_hottest_ = 0.0; ///< K, the hottest element at its removal
     void make_third(Index e, std::vector<unsigned char>& fixed, double t);
     /// Breaks what `now` lists: elements left without a beam become third body.
     void account(const std::vector<Index>& now, const mechanics::CohesiveBeams& beams,

@@ -461,16 +461,22 @@ void CohesiveBeams::save(core::StateWriter& out) const {
     out.reals("break_time", break_time_);
     out.reals("youngs_modulus", e_);
     out.reals("strength", strength_);
+    std::vector<double> l0(hot_.size());
+    for (size_t k = 0; k < hot_.size(); ++k)
+        l0[k] = hot_[k].l0;
+    out.reals("rest_length", l0);
 }
 
 void CohesiveBeams::restore(const core::StateReader& in) {
-    const std::vector<double> e = in.reals("youngs_modulus"), sf = in.reals("strength");
-    if (e.size() != e_.size() || sf.size() != strength_.size())
+    const std::vector<double> e = in.reals("youngs_modulus"), sf = in.reals("strength"),
+                              l0 = in.reals("rest_length");
+    if (e.size() != e_.size() || sf.size() != strength_.size() || l0.size() != hot_.size())
         throw std::runtime_error("restart: the checkpoint's beams do not match this scene");
     restore_failure(in.flags("broken"), in.reals("break_time"));
     for (Index b = 0; b < size(); ++b) {
         set_youngs_modulus(b, e[b]);
         set_strength(b, sf[b]);
+        hot_[b].l0 = l0[b];
     }
 }
 

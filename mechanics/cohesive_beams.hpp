@@ -72,9 +72,12 @@ class CohesiveBeams final : public core::StateOwner {
 
     void set_youngs_modulus(Index k, double e);
     void set_strength(Index k, double s);
+    /// Beam k's free length now, m (effect thermal_expansion; the packed length at start).
+    void set_rest_length(Index k, double l0) { hot_[k].l0 = l0; }
     /// For a restart: the failure state as a checkpoint holds it.
     void restore_failure(std::vector<unsigned char> broken, std::vector<double> break_time);
-    /// Checkpoint: failure state, and the E_mu and strength the temperatures gave.
+    /// Checkpoint: failure state, and the E_mu, strength and rest length the
+    /// temperatures gave.
     std::string state_group() const override { return "beams"; }
     void save(core::StateWriter& out) const override;
     void restore(const core::StateReader& in) override;

@@ -13,8 +13,13 @@ namespace abrade::mechanics {
 
 using Quat = Eigen::Quaterniond;
 
-/// Bits of ElementState::fixed: a set bit holds that degree of freedom.
-enum FixedDof : unsigned char { FixX = 1, FixY = 2, FixZ = 4, FixRotation = 8 };
+/// Bits of ElementState::fixed: a set bit holds that degree of freedom. Removed: the
+/// element has left the scene (molten third body the workpiece carried off): held in
+/// every degree of freedom, and no contact sees it.
+enum FixedDof : unsigned char { FixX = 1, FixY = 2, FixZ = 4, FixRotation = 8, Removed = 16 };
+inline bool removed(unsigned char fixed) {
+    return (fixed & Removed) != 0;
+}
 
 struct ElementState {
     std::vector<Vec3> x;         ///< m, centre

@@ -8,9 +8,9 @@
 
 namespace abrade::mechanics {
 
-void EnergyWatch::check(long step, double t, bool check_energy, const ElementState& s,
-                        const std::vector<Vec3>& load, const CohesiveBeams* beams,
-                        double other_power) {
+double EnergyWatch::check(long step, double t, bool check_energy, const ElementState& s,
+                          const std::vector<Vec3>& load, const CohesiveBeams* beams,
+                          double other_power) {
     auto fail_if = [&](bool bad, const char* field, Index i, const Vec3& value) {
         if (!bad) return;
         std::ostringstream os;
@@ -29,7 +29,7 @@ void EnergyWatch::check(long step, double t, bool check_energy, const ElementSta
         load_power += load[i].dot(s.v[i]);
     }
     work_ += dt_ * (std::abs(load_power) + other_power);
-    if (!check_energy) return;
+    if (!check_energy) return 0.0;
     const double ke = s.kinetic_energy();
     Index worst = 0;
     for (Index i = 0; i < n; ++i)
@@ -52,6 +52,15 @@ void EnergyWatch::check(long step, double t, bool check_energy, const ElementSta
            << s.x[worst].transpose() << ") m";
         throw NumericalError(os.str());
     }
+    return strain;
+}
+
+void EnergyWatch::note_grain(double kinetic, double rigid, double elastic, double third_kinetic) {
+    if (elastic > 0) {
+        grain_ratio_max_ = std::max(grain_ratio_max_, kinetic / elastic);
+        internal_ratio_max_ = std::max(internal_ratio_max_, (kinetic - rigid) / elastic);
+    }
+    third_ke_max_ = std::max(third_ke_max_, third_kinetic);
 }
 
 void EnergyWatch::save(core::StateWriter& out) const {
@@ -59,6 +68,9 @@ void EnergyWatch::save(core::StateWriter& out) const {
     out.real("last_energy", last_energy_);
     out.real("contact_energy_at_start", stored0_);
     out.real("kinetic_to_elastic_max", ke_ratio_max_);
+    out.real("grain_kinetic_to_elastic_max", grain_ratio_max_);
+    out.real("grain_internal_kinetic_to_elastic_max", internal_ratio_max_);
+    out.real("third_body_kinetic_max", third_ke_max_);
 }
 
 void EnergyWatch::restore(const core::StateReader& in) {
@@ -66,6 +78,9 @@ void EnergyWatch::restore(const core::StateReader& in) {
     last_energy_ = in.real("last_energy");
     stored0_ = in.real("contact_energy_at_start");
     ke_ratio_max_ = in.real("kinetic_to_elastic_max");
+    grain_ratio_max_ = in.real("grain_kinetic_to_elastic_max");
+    internal_ratio_max_ = in.real("grain_internal_kinetic_to_elastic_max");
+    third_ke_max_ = in.real("third_body_kinetic_max");
 }
 
 } // namespace abrade::mechanics

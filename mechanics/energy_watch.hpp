@@ -22,10 +22,22 @@ class EnergyWatch final : public core::StateOwner {
     /// The largest kinetic over beam strain energy at the energy checks (0 before any
     /// strain): how far from quasi-static the run went.
     double kinetic_to_elastic_max() const { return ke_ratio_max_; }
+    /// The grain apart from its third body, at an energy check: the kinetic energy of
+    /// the elements not in the third body, the part of it in their centre of mass's
+    /// motion, against the elastic energy the beams and contacts hold (J), and the
+    /// third body's kinetic energy (J). A third body the workpiece drags along moves by
+    /// design; the grain's own motion is what tells whether the scene is quasi-static.
+    void note_grain(double kinetic, double rigid, double elastic, double third_kinetic);
+    double grain_kinetic_to_elastic_max() const { return grain_ratio_max_; }
+    /// The same without the centre of mass's motion: the grain's internal dynamics.
+    double grain_internal_kinetic_to_elastic_max() const { return internal_ratio_max_; }
+    double third_body_kinetic_max() const { return third_ke_max_; }
     /// After the step's second kick; `check_energy` on every tenth step and the last.
     /// other_power: W put in by other means than the loads (prescribed motion).
-    void check(long step, double t, bool check_energy, const ElementState& s,
-               const std::vector<Vec3>& load, const CohesiveBeams* beams, double other_power = 0.0);
+    /// Returns the beams' strain energy at an energy check (J), 0 otherwise.
+    double check(long step, double t, bool check_energy, const ElementState& s,
+                 const std::vector<Vec3>& load, const CohesiveBeams* beams,
+                 double other_power = 0.0);
 
     std::string state_group() const override { return "energy"; }
     void save(core::StateWriter& out) const override;
@@ -35,6 +47,7 @@ class EnergyWatch final : public core::StateOwner {
     double total_load_, length_, dt_;
     CriticalStep crit_;
     double work_ = 0.0, last_energy_ = kInf, stored0_ = 0.0, ke_ratio_max_ = 0.0;
+    double grain_ratio_max_ = 0.0, internal_ratio_max_ = 0.0, third_ke_max_ = 0.0;
 };
 
 } // namespace abrade::mechanics

@@ -90,6 +90,7 @@ void WearContacts::restore(const core::StateReader& in) {
     const double ri = radius_[i];
     plane_fn_[i] = 0.0;
     plane_fp_[i] = 0.0;
+    if (removed(s.fixed[i])) return f;
     if (laws_.plane)
         for (const Workpiece& w : laws_.plane->planes) {
             const double gap = w.gap(s.x[i], ri);
@@ -111,7 +112,7 @@ void WearContacts::restore(const core::StateReader& in) {
             const Index j = list_.index[p];
             // Most listed pairs are joined by an intact beam: skip them first.
             const double reach = contact_reach(i, j, p, beams);
-            if (reach < 0) continue;
+            if (reach < 0 || removed(s.fixed[j])) continue;
             const double rj = radius_[j];
             const Vec3 d = s.x[j] - s.x[i];
             const double dist = d.norm();
@@ -204,15 +205,19 @@ void WearContacts::set_thread_shares(const std::vector<double>& shares) {
 }
 
 double WearContacts::elastic_energy(const ElementState& s, const CohesiveBeams* beams) {
+    if (pairs_) maybe_rebuild(s, beams);
+    return stored_energy(s, beams);
+}
+
+double WearContacts::stored_energy(const ElementState& s, const CohesiveBeams* beams) const {
     const double k = laws_.normal.stiffness;
     double e = 0.0;
     if (laws_.plane)
         for (const Workpiece& w : laws_.plane->planes)
             for (Index i = 0; i < s.size(); ++i) {
                 const double overlap = -w.gap(s.x[i], radius_[i]);
-                if (overlap > 0) e += 0.5 * k * overlap * overlap;
+                if (overlap > 0 && !removed(s.fixed[i])) e += 0.5 * k * overlap * overlap;
             }
-    if (pairs_) maybe_rebuild(s, beams);
     for (const Touch& t : touching_pairs(s, beams))
         e += 0.5 * k * t.overlap * t.overlap;
     return e;
@@ -228,7 +233,7 @@ std::vector<WearContacts::Touch> WearContacts::touching_pairs(const ElementState
             const Index j = list_.index[p];
             if (j < i) continue;
             const double reach = contact_reach(i, j, p, beams);
-            if (reach < 0) continue;
+            if (reach < 0 || removed(s.fixed[i]) || removed(s.fixed[j])) continue;
             const double overlap = reach - (s.x[j] - s.x[i]).norm();
             if (overlap > 0)
                 out.push_back({i, j, overlap, radius_[i] * radius_[j] / (radius_[i] + radius_[j])});
@@ -243,7 +248,8 @@ std::vector<double> WearContacts::plane_forces(const ElementState& s) const {
         double sum = 0.0;
         for (Index i = 0; i < s.size(); ++i) {
             const double gap = w.gap(s.x[i], radius_[i]);
-            if (gap < 0) sum += laws_.normal.force(gap, s.mass[i], s.v[i].dot(w.normal));
+            if (gap < 0 && !removed(s.fixed[i]))
+                sum += laws_.normal.force(gap, s.mass[i], s.v[i].dot(w.normal));
         }
         out.push_back(sum);
     }

@@ -47,6 +47,9 @@ class WearContacts final : public core::StateOwner {
     /// bonded by an intact beam, and against the plane): a packing's small overlaps
     /// hold some, which the energy watch counts as available.
     double elastic_energy(const ElementState& s, const CohesiveBeams* beams);
+    /// The same against the list as it stands (valid after add_forces at these
+    /// positions): leaves the list, and so the run, untouched.
+    double stored_energy(const ElementState& s, const CohesiveBeams* beams) const;
     long rebuilds() const { return rebuilds_; }
     /// Splits the next calls' elements over shares.size() threads in these shares
     /// (they then adapt to the threads' speeds), for the test that the split does

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -59,6 +60,14 @@ inline std::vector<double> csv_column(const std::filesystem::path& file, const s
             if (c == index) out.push_back(std::stod(cell));
     }
     return out;
+}
+
+/// The last value of a series.csv column; throws when the column is absent or empty
+/// (a misspelt name must fail the test, not read past the end).
+inline double csv_last(const std::filesystem::path& file, const std::string& name) {
+    const std::vector<double> v = csv_column(file, name);
+    if (v.empty()) throw std::runtime_error("no column '" + name + "' in " + file.string());
+    return v.back();
 }
 
 inline void write_file(const std::filesystem::path& p, const std::string& text) {

@@ -74,6 +74,7 @@ TEST(Adhesion, OnlyWhenAThirdBodyElementTakesPart) {
     s.v.assign(2, Vec3::Zero());
     s.f.assign(2, Vec3::Zero());
     s.mass = {kMass, kMass};
+    s.fixed.assign(2, 0);
     WearContacts contacts({kR, kR}, pair_laws());
     contacts.add_forces(s, {0, 0}, nullptr);
     EXPECT_EQ(s.f[1], Vec3::Zero());

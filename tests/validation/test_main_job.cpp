@@ -29,13 +29,20 @@ nlohmann::json summary_of(const char* name, const std::string& tag, const std::s
 nlohmann::json run(const char* name, double partition) {
     const auto s = summary_of(name, "", "");
     std::printf("%s: wear %.4g mm3, height %.3g um, peak grain %.0f C, third body %.0f C, "
-                "melted %d, friction work %.4g J, kinetic/elastic at most %.3g, contact period "
-                "%.3g ms, settled in %.1f s\n",
+                "melted %d, carried off %d (hottest %.0f C), friction work %.4g J, "
+                "kinetic/elastic at most %.3g (grain %.3g), contact period %.3g ms, settled in "
+                "%.1f s\n",
                 name, s["wear_volume_mm3"].get<double>(), s["wear_height_um"].get<double>(),
                 s["peak_grain_temperature_C"].get<double>(),
                 s["peak_third_body_temperature_C"].get<double>(), s["melted_elements"].get<int>(),
+                s["carried_off_elements"].get<int>(), s.value("carried_off_hottest_C", 0.0),
                 s["friction_work_J"].get<double>(), s["kinetic_to_elastic_max"].get<double>(),
+                s["grain_kinetic_to_elastic_max"].get<double>(),
                 1e3 * s["settle_contact_period_s"].get<double>(), s["settle_wall_s"].get<double>());
+    std::printf("%s settled: %d touching, patch radius %.3g um against Hertz's %.3g um\n", name,
+                s["settle_touching_elements"].get<int>(),
+                s["settle_contact_radius_um"].get<double>(),
+                s["hertz_contact_radius_um"].get<double>());
     EXPECT_GE(s["settle_workpiece_share"].get<double>(), 0.99) << name;
     const double work = s["friction_work_J"];
     EXPECT_NEAR(s["friction_heat_J"].get<double>() + s["friction_heat_dropped_J"].get<double>(),
@@ -43,6 +50,10 @@ nlohmann::json run(const char* name, double partition) {
         << name;
     EXPECT_GT(s["peak_grain_temperature_C"].get<double>(), 200.0) << name;
     EXPECT_LE(s["peak_grain_temperature_C"].get<double>(), 2072.0) << name;
+    // Molten third body is carried off: what stays in the scene stays solid.
+    EXPECT_LE(s["peak_third_body_temperature_C"].get<double>(), 2072.0) << name;
+    // The wear comes from the contact: the location target.
+    EXPECT_GE(s["third_body_from_the_contact_share"].get<double>(), 0.8) << name;
     EXPECT_GT(s["wear_volume_mm3"].get<double>(), 0.0) << name;
     return s;
 }

@@ -21,3 +21,6 @@ add_dependencies(verification_case_conditions abrade)
 abrade_test(verification_physical_scene verification SOURCES test_physical_scene.cpp
             LIBS nlohmann_json::nlohmann_json)
 add_dependencies(verification_physical_scene abrade)
+abrade_test(verification_thermal_expansion verification SOURCES test_thermal_expansion.cpp
+            LIBS abrade_core)
+add_dependencies(verification_thermal_expansion abrade)

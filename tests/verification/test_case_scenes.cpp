@@ -22,12 +22,6 @@ using namespace abrade;
 using namespace abrade::test;
 namespace fs = std::filesystem;
 
-namespace {
-double last(const fs::path& csv, const std::string& column) {
-    return csv_column(csv, column).back();
-}
-} // namespace
-
 // The virtual tensile test written as a case (cases/verification/tensile.toml) against
 // mechanics::virtual_tensile_test on the same sample: E = platen stress over the middle
 // half's axial strain, nu = its lateral over its axial strain, both within 0.5 %.
@@ -39,9 +33,10 @@ TEST(CaseScenes, TensileCaseAsCalibration) {
     const fs::path csv = out / "series.csv";
     const core::CaseFile c = core::CaseFile::load(file);
     const double area = c.reals("body.size")[0] * c.reals("body.size")[1];
-    const double ez = last(csv, "middle.strain_zz");
-    const double e = -last(csv, "top.force_z_sum") / area / ez;
-    const double nu = -0.5 * (last(csv, "middle.strain_xx") + last(csv, "middle.strain_yy")) / ez;
+    const double ez = csv_last(csv, "middle.strain_zz");
+    const double e = -csv_last(csv, "top.force_z_sum") / area / ez;
+    const double nu =
+        -0.5 * (csv_last(csv, "middle.strain_xx") + csv_last(csv, "middle.strain_yy")) / ez;
 
     const core::Body body = core::pack(core::packing_params(c));
     const mechanics::TensileResult t = mechanics::virtual_tensile_test(
@@ -110,8 +105,8 @@ TEST(CaseScenes, WedgeSplitsTheLoad) {
     const core::CaseFile c = core::CaseFile::load(file);
     const double f = -c.reals("condition.press.force")[2];
     const double each = f / (2 * c.reals("plane.left.normal")[2]);
-    const double left = last(out / "series.csv", "left.normal_force_N");
-    const double right = last(out / "series.csv", "right.normal_force_N");
+    const double left = csv_last(out / "series.csv", "left.normal_force_N");
+    const double right = csv_last(out / "series.csv", "right.normal_force_N");
     std::printf("wedge: planes carry %.6g and %.6g N, closed form %.6g N each\n", left, right,
                 each);
     EXPECT_NEAR(left, each, 1e-3 * each);
@@ -195,7 +190,7 @@ TEST(CaseScenes, CantileverDeflection) {
     const std::vector<double> tip = csv_column(out / "series.csv", "tip.displacement_x_mean");
     ASSERT_GE(tip.size(), 3u);
     const double delta = tip.back();
-    const double reaction = last(out / "series.csv", "clamp.force_x_sum");
+    const double reaction = csv_last(out / "series.csv", "clamp.force_x_sum");
 
     const core::CaseFile c = core::CaseFile::load(file);
     core::Body body = core::pack(core::packing_params(c));
@@ -290,8 +285,8 @@ TEST(CaseScenes, HeatBarReproducesTheConductionTest) {
         " --set 'body.size=[42e-6, 42e-6, 150e-6]' --set body.element_count=1409";
     const auto r = run_abrade("run " + file.string() + " -q -o " + out.string() + thin);
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const double q = last(out / "series.csv", "cold_face.heat_flow");
-    const double gradient = last(out / "series.csv", "middle.temperature_gradient_z");
+    const double q = csv_last(out / "series.csv", "cold_face.heat_flow");
+    const double gradient = csv_last(out / "series.csv", "middle.temperature_gradient_z");
     const core::CaseFile c =
         core::CaseFile::load(file, {"body.size=[42e-6, 42e-6, 150e-6]", "body.element_count=1409"});
     const auto size = c.reals("body.size");

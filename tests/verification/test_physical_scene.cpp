@@ -42,14 +42,20 @@ TEST(PhysicalScene, SettledFrictionHeatedScene) {
 
 TEST(PhysicalScene, ElementsPastMeltingLeaveTheBody) {
     const nlohmann::json s = run("physical_melting", " --set material.melting_temperature=300");
-    const double melted = s["melted_elements"];
-    std::printf("melted %g elements; peak of the intact grain %.1f C, of the third body %.1f C\n",
-                melted, s["peak_grain_temperature_C"].get<double>(),
-                s["peak_third_body_temperature_C"].get<double>());
+    const double melted = s["melted_elements"], gone = s["carried_off_elements"];
+    std::printf("melted %g elements, %g carried off (the hottest at %.1f C); peak of the intact "
+                "grain %.1f C, of the third body left %s C\n",
+                melted, gone, s.value("carried_off_hottest_C", 0.0),
+                s["peak_grain_temperature_C"].get<double>(),
+                s["peak_third_body_temperature_C"].dump().c_str());
     EXPECT_GT(melted, 0);
     EXPECT_GE(s["third_body_count"].get<double>(), melted);
-    // Checked at every coupling boundary: no intact element stays above it.
+    EXPECT_GE(gone, melted); // a molten element does not stay as third body either
+    // Checked at every coupling boundary: no element left in the scene stays above it.
     EXPECT_LE(s["peak_grain_temperature_C"].get<double>(), 300.0);
+    if (!s["peak_third_body_temperature_C"].is_null()) {
+        EXPECT_LE(s["peak_third_body_temperature_C"].get<double>(), 300.0);
+    }
 }
 
 TEST(PhysicalScene, MassScalingNoneIsTheRealDensity) {

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Two threads on a busy machine (issue 20): while a busy loop holds one core, the
+# two-zone WFA case (cut to T_END) runs on one thread and on two, interleaved,
+# ROUNDS times, for each wait setting: abrade's default (passive waiting, which the
+# program sets itself), libgomp's own default spin, and a short spin. Prints each
+# run's wall time and, per setting, the median of two threads over one.
+# Usage: scripts/busy_core.sh [BUILD_DIR] [ROUNDS] [T_END]
+# (default ./build, 5 rounds, the whole 0.85 ms; build it first). Not a test: the figures
+# depend on the machine and go to docs/speed.md with the date.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build="${1:-build}"
+rounds="${2:-5}"
+t_end="${3:-0.85 ms}"
+abrade="$build/coupling/abrade"
+out=$(mktemp -d)
+busy() { while :; do :; done; }
+busy &
+busy_pid=$!
+trap 'kill $busy_pid 2>/dev/null; rm -rf "$out"' EXIT
+run() { # SETTING THREADS -> seconds
+    local setting=$1 threads=$2 start end
+    local env=(OMP_NUM_THREADS="$threads")
+    case "$setting" in
+    libgomp) env+=(GOMP_SPINCOUNT=300000) ;;
+    short) env+=(GOMP_SPINCOUNT=10000) ;;
+    esac
+    start=$(date +%s.%N)
+    env "${env[@]}" "$abrade" run cases/paper/wfa_two_zone.toml -q -o "$out/run" \
+        --set "run.t_end=$t_end" --set output.vtk=false >/dev/null
+    end=$(date +%s.%N)
+    awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f", b - a }'
+}
+for setting in abrade libgomp short; do
+    ratios=()
+    for ((r = 1; r <= rounds; r++)); do
+        one=$(run "$setting" 1)
+        two=$(run "$setting" 2)
+        ratio=$(awk -v a="$one" -v b="$two" 'BEGIN { printf "%.3f", b / a }')
+        ratios+=("$ratio")
+        echo "$setting round $r: one thread ${one} s, two threads ${two} s, ratio $ratio"
+    done
+    median=$(printf '%s\n' "${ratios[@]}" | sort -n | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}')
+    echo "$setting: two threads / one thread, median of $rounds rounds: $median"
+done

@@ -1,0 +1,41 @@
+// Issue 18's mass-scaling target on the main job (label study: about 7 minutes on one
+// thread, so CI leaves it out; run it with ctest --test-dir build -L study): with a
+// quarter of the case's micro density, the wear volume and the peak temperature of
+// the intact grain move by at most 10 %. Measured: the peak by about 1 %, the wear by
+// about 11 % (docs/validation.md): this test fails until the scene is quasi-static.
+#include "tests/test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+using namespace abrade::test;
+namespace fs = std::filesystem;
+
+namespace {
+nlohmann::json run_at(double wave_fraction, const std::string& tag) {
+    const fs::path file = source_dir() / "cases" / "grain_coupled_wfa.toml";
+    const fs::path out = temp_dir("mass_scaling_" + tag);
+    const auto r =
+        run_abrade("run " + file.string() + " -q --set output.vtk=false -o " + out.string() +
+                   " --set micro.wave_fraction=" + std::to_string(wave_fraction));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return nlohmann::json::parse(read_file(out / "summary.json"));
+}
+} // namespace
+
+TEST(MassScaling, QuarterDensityMovesWearAndPeakByAtMostTenPercent) {
+    const auto base = run_at(0.005, "case"), light = run_at(0.0025, "quarter");
+    const double wear =
+        light["wear_volume_mm3"].get<double>() / base["wear_volume_mm3"].get<double>();
+    const double peak = light["peak_grain_temperature_C"].get<double>() /
+                        base["peak_grain_temperature_C"].get<double>();
+    std::printf("a quarter of the density: wear %+.1f %%, peak %+.1f %%, grain kinetic / elastic "
+                "%.3g -> %.3g\n",
+                100 * (wear - 1), 100 * (peak - 1),
+                base["grain_kinetic_to_elastic_max"].get<double>(),
+                light["grain_kinetic_to_elastic_max"].get<double>());
+    EXPECT_LE(std::abs(wear - 1), 0.10);
+    EXPECT_LE(std::abs(peak - 1), 0.10);
+}
