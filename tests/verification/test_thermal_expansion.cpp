@@ -3,7 +3,9 @@
 // (cases/verification/free_expansion.toml), and a bar held at both ends carries
 // sigma = -E eps_th, with E from the tensile case on the same body
 // (cases/verification/tensile.toml, its platens held in z, at 520 C instead of
-// strained).
+// strained), and the same body held on its four sides and its bottom carries the
+// biaxial stress of a heated face on a cold thick plate, -E eps_th / (1 - nu), in
+// its uniform limit.
 #include "core/case_file.hpp"
 #include "tests/test_util.hpp"
 
@@ -76,4 +78,43 @@ TEST(ThermalExpansion, BarHeldAtBothEndsCarriesEAlphaDT) {
                 "%+.2f %%\n",
                 sigma / 1e6, -e * eps / 1e6, e / 1e9, 100 * (sigma / (-e * eps) - 1));
     EXPECT_NEAR(sigma, -e * eps, 0.05 * e * eps);
+}
+
+TEST(ThermalExpansion, LayerHeldOnItsSidesCarriesTheBiaxialStress) {
+    const fs::path file = source_dir() / "cases/verification/tensile.toml";
+    const core::CaseFile c = core::CaseFile::load(file);
+    const auto size = c.reals("body.size");
+    const fs::path pulled = temp_dir("held_layer_tensile");
+    auto r = run_abrade("run " + file.string() + " -q -o " + pulled.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const fs::path p = pulled / "series.csv";
+    const double ez = csv_last(p, "middle.strain_zz");
+    const double e = -csv_last(p, "top.force_z_sum") / (size[0] * size[1]) / ez;
+    const double nu =
+        -0.5 * (csv_last(p, "middle.strain_xx") + csv_last(p, "middle.strain_yy")) / ez;
+    // The sides held normal to themselves, the bottom in z, the top free, at 520 C:
+    // the lateral strain is zero, so sigma_xx = sigma_yy = -E eps_th / (1 - nu).
+    const fs::path heated = temp_dir("held_layer_heated");
+    const std::string sides =
+        " --set 'initial.strain=[0.0, 0.0, 0.0]' --set thermal.initial_temperature=520"
+        " --set 'effects.list=[\"beams\", \"conduction\", \"thermal_expansion\"]'"
+        " --set set.top_platen.part=x+ --set 'condition.top.axes=[\"x\"]'"
+        " --set set.xminus.region=boundary --set set.xminus.part=x-"
+        " --set condition.xminus.type=fix --set condition.xminus.set=xminus"
+        " --set 'condition.xminus.axes=[\"x\"]'"
+        " --set set.yplus.region=boundary --set set.yplus.part=y+"
+        " --set condition.yplus.type=fix --set condition.yplus.set=yplus"
+        " --set 'condition.yplus.axes=[\"y\"]'"
+        " --set set.yminus.region=boundary --set set.yminus.part=y-"
+        " --set condition.yminus.type=fix --set condition.yminus.set=yminus"
+        " --set 'condition.yminus.axes=[\"y\"]'";
+    r = run_abrade("run " + file.string() + " -q -o " + heated.string() + sides);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const double eps = secant_strain(c, 520.0);
+    const double sigma = -csv_last(heated / "series.csv", "top.force_x_sum") / (size[1] * size[2]);
+    const double expected = -e * eps / (1 - nu);
+    std::printf("layer held on its sides at 520 C: sigma_xx %.4g MPa against -E eps_th / (1 - nu) "
+                "= %.4g MPa (E %.2f GPa, nu %.4f): %+.2f %%\n",
+                sigma / 1e6, expected / 1e6, e / 1e9, nu, 100 * (sigma / expected - 1));
+    EXPECT_NEAR(sigma, expected, 0.10 * std::abs(expected));
 }
