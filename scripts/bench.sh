@@ -4,7 +4,7 @@
 # of the whole 41,671-element half sphere. The mechanical kernels run eight
 # repetitions in random order (one thread and two threads interleaved, so a drift
 # of the VM's speed hits both alike) and print medians, minima and the two-thread
-# speed-up from each;
+# speed-up from each; last, one run of the physical scene (the main job);
 # the thermal ones three repetitions. Then the one-thread kernels pinned to each
 # core, to show whether the cores differ.
 # Usage: scripts/bench.sh [BUILD_DIR]   (default ./build; build it first)
@@ -57,3 +57,17 @@ fi
 "$build/tests/bench/bench_thermal" --benchmark_counters_tabular=true --benchmark_repetitions=3 \
   --benchmark_report_aggregates_only=true
 "$build/tests/bench/bench_packing" --benchmark_counters_tabular=true
+# The physical scene's wall time (issue 18's 2-minute target for the bottom zone, on
+# every core, settling included): one run of the main job, from its summary.json.
+scene=$(mktemp -d)
+"$build/coupling/abrade" run cases/grain_coupled_wfa.toml -q -o "$scene" --set output.vtk=false \
+  > /dev/null
+/usr/bin/python3 - "$scene/summary.json" << 'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+print("physical scene (cases/grain_coupled_wfa.toml, %d elements): %.1f s, settling %.1f s "
+      "(%d steps), contact %d steps, mechanics %.1f s, heat %.1f s"
+      % (s["n_elements"], s["wall_s"], s["settle_wall_s"], s["settle_steps"], s["steps"],
+         s["mechanics_wall_s"], s["thermal_wall_s"]))
+PY
+rm -rf "$scene"
