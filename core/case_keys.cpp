@@ -161,6 +161,16 @@ std::vector<KeySpec> make_keys() {
     positive(add("micro.failure_stress", T::Real, "Pa", "1e9", "sigma_f_mu."));
     positive(add("micro.failure_constant", T::Real, "-", "1.0",
                  "C: beams break when sigma_vm > C sigma_f_mu (WFA 1, SG 2.2)."));
+    add("micro.failure_criterion", T::String, "-", "\"von_mises\"",
+        "failure: what a beam's stress is compared with its strength by: von_mises (the "
+        "paper's, sigma_vm = sqrt(sigma^2 + 3 tau^2), tension and compression alike) or "
+        "coulomb_mohr (brittle: at both extreme fibres, sigma_1 - sigma_3 / m against the "
+        "strength, which is then the tensile one; m = micro.compressive_ratio).")
+        .choices = {"coulomb_mohr", "von_mises"};
+    range(add("micro.compressive_ratio", T::Real, "-", "10.0",
+              "coulomb_mohr: m, the beams' compressive over tensile strength (alumina about "
+              "10)."),
+          1.0, kBig);
     add("micro.failure_stress_temperatures", T::RealList, "degC", "[20.0, 650.0]",
         "temperature_strength: temperatures of the sigma_f table (increasing).");
     auto& sf = add("micro.failure_stress_values", T::RealList, "Pa", "[1e9, 1e9]",
@@ -225,10 +235,28 @@ std::vector<KeySpec> make_keys() {
         "What `abrade calibrate` runs: empty, the built-in tensile test on the case's body; "
         "tensile, this case (a tensile scene, e.g. cases/verification/tensile.toml) for each "
         "trial of r_mu and E_mu; conduction, this case (a conduction bar, e.g. "
-        "cases/verification/heat_bar.toml) to find thermal.radius_ratio.")
-        .choices = {"", "conduction", "tensile"};
+        "cases/verification/heat_bar.toml) to find thermal.radius_ratio; strength, this case (a "
+        "test to failure, e.g. cases/verification/strength_bend.toml) to find "
+        "micro.failure_stress.")
+        .choices = {"", "conduction", "strength", "tensile"};
     add("calibration.platen", T::String, "-", "\"top\"",
-        "tensile: the measure of the pulled platen's force; stress = -force_z_sum / section.");
+        "tensile: the measure of the pulled platen's force; stress = -force_z_sum / section. "
+        "strength: the measure of the loading platen's force, whose largest |force_z_sum| "
+        "is the peak.");
+    add("calibration.strength_temperatures", T::RealList, "degC", "[20.0, 500.0, 1000.0, 1200.0]",
+        "strength: temperatures of the target macro strength table (increasing); the "
+        "calibration runs the case as written at the first, a check at the last.");
+    positive(add("calibration.strength_values", T::RealList, "Pa", "[380e6, 375e6, 345e6, 300e6]",
+                 "strength: target macro strength at those temperatures, the peak platen force "
+                 "times calibration.stress_per_newton (default: the flexural strength of "
+                 "sintered 99.5 % alumina, Munro 1997, NIST SRD 150, for a three-point bend)."));
+    positive(add("calibration.stress_per_newton", T::Real, "1/m2", "",
+                 "strength: what turns the platen's force into the test's stress: 1 / section "
+                 "in tension or compression, 3 S / (2 b h^2) in a three-point bend."));
+    auto& seeds = add("calibration.seeds", T::RealList, "-", "[]",
+                      "strength: packings (body.seed) whose mean strength is calibrated; empty: "
+                      "the case's own.");
+    seeds.min = 0;
     add("calibration.gauge", T::String, "-", "\"middle\"",
         "tensile: the measure of the gauge's strain; E = stress / strain_zz, nu = "
         "-(strain_xx + strain_yy) / 2 strain_zz.");

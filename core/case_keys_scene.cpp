@@ -44,8 +44,9 @@ void add_scene_keys(KeyTable& t) {
         "What the condition does: one of the registry's condition effects (`abrade effects`, "
         "docs/effects.md), which also lists the keys each reads.");
     add("condition.*.set", T::String, "-", "", "The set it acts on.");
-    add("condition.*.axes", T::StringList, "-", "[]", "fix: translations held.").choices = {
-        "x", "y", "z"};
+    add("condition.*.axes", T::StringList, "-", "[]",
+        "fix: translations held; velocity: translations driven (empty: all three).")
+        .choices = {"x", "y", "z"};
     add("condition.*.rotation", T::Boolean, "-", "false", "fix: rotation held.");
     add("condition.*.velocity", T::RealList, "m/s", "",
         "velocity: [vx, vy, vz] every element of the set moves with (those axes held), "

@@ -1,13 +1,15 @@
 // `abrade calibrate`: the beams' r_mu and E_mu fitted to a macro E and nu by tensile
-// tests, or the thermal radius ratio fitted to a macro conductivity by a conduction
-// bar. The tests are either built in (the virtual tensile test on the case's body) or
-// the case itself, run once per trial like `abrade run` (calibration.test), so what
-// calibrates is a scene a user can read, run and change.
+// tests, the thermal radius ratio fitted to a macro conductivity by a conduction
+// bar, or the beams' strength fitted to a macro strength by a test to failure. The tests are either
+// built in (the virtual tensile test on the case's body) or the case itself, run once per trial
+// like `abrade run` (calibration.test), so what calibrates is a scene a user can read, run and
+// change.
 #include "core/errors.hpp"
 #include "core/progress.hpp"
 #include "coupling/run_prepare.hpp"
 #include "mechanics/tensile_calibration.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -54,6 +56,19 @@ void check_calibration_keys(const core::CaseFile& c) {
     } else if (test == "conduction") {
         (void)measure(c, "flow", "heat_flow");
         (void)measure(c, "gradient", "temperature_gradient");
+    } else if (test == "strength") {
+        (void)measure(c, "platen", "force");
+        if (!c.has("calibration.stress_per_newton"))
+            c.fail("calibration.test", "strength: needs calibration.stress_per_newton");
+        const auto t = c.reals("calibration.strength_temperatures");
+        if (t.size() != c.reals("calibration.strength_values").size() || t.empty())
+            c.fail("calibration.strength_values",
+                   "expected one strength per calibration.strength_temperatures");
+        for (size_t k = 1; k < t.size(); ++k)
+            if (!(t[k] > t[k - 1]))
+                c.fail("calibration.strength_temperatures", "temperatures must increase");
+        for (const double seed : c.reals("calibration.seeds"))
+            if (seed != std::floor(seed)) c.fail("calibration.seeds", "a seed is a whole number");
     }
 }
 
@@ -165,6 +180,158 @@ nlohmann::json calibrate_conduction(const RunOptions& options, const Prepared& p
             {"reached_conductivity_W_mK", check}, {"conduction_tests", 2}};
 }
 
+// A brittle test's strength is linear in the beams' strength: with every
+// prescribed velocity scaled with it, the whole motion up to the first break scales
+// (forces, displacements, velocities; local damping is of degree one), and the
+// breaks come at the same times. So each round scales micro.failure_stress by
+// target / reached over the mean of the packings, and the micro table is the macro
+// table times the ratio found at its first temperature; a run heated uniformly to
+// the table's last temperature checks it there.
+nlohmann::json calibrate_strength(const RunOptions& options, const Prepared& prep,
+                                  core::Progress& tests) {
+    const core::CaseFile& c = prep.c;
+    const std::string platen = measure(c, "platen", "force");
+    const std::string column = platen + ".force_z_sum";
+    const std::vector<double> temps = c.reals("calibration.strength_temperatures");
+    const std::vector<double> values = c.reals("calibration.strength_values");
+    const double per_newton = c.real("calibration.stress_per_newton");
+    const double tolerance = c.real("calibration.tolerance");
+    std::vector<long> seeds;
+    for (const double v : c.reals("calibration.seeds"))
+        seeds.push_back(static_cast<long>(v));
+    if (seeds.empty()) seeds.push_back(c.integer("body.seed"));
+    const double micro0 = c.real("micro.failure_stress");
+    int n = 0;
+    // Every prescribed velocity scaled by `factor`: a trial breaks when the case does.
+    auto velocities = [&](double factor) {
+        std::vector<std::string> out;
+        for (const auto& name : c.names("condition")) {
+            if (c.string("condition." + name + ".type") != "velocity") continue;
+            const std::string key = "condition." + name + ".velocity";
+            std::string v = key + "=[";
+            for (const double x : c.reals(key))
+                v += exact(x * factor) + ",";
+            v.back() = ']';
+            out.push_back(v);
+        }
+        return out;
+    };
+    // The peak of |force_z| over the run times per_newton, per packing; the sample
+    // must have broken.
+    auto strengths = [&](double factor, const std::vector<std::string>& extra) {
+        std::vector<double> out;
+        for (const long seed : seeds) {
+            RunOptions r = options;
+            for (const auto& v : velocities(factor))
+                r.overrides.push_back(v);
+            r.overrides.insert(r.overrides.end(), extra.begin(), extra.end());
+            r.overrides.push_back("body.seed=" + std::to_string(seed));
+            r.output_dir = prep.out / ("test_" + std::to_string(++n));
+            r.quiet = true;
+            const fs::path dir = run_case(r).dir;
+            const auto j = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+            auto get = [&](const char* which) {
+                return final_value(j.value(which, nlohmann::json::object()), column);
+            };
+            const double peak = std::max(-get("measures_min"), get("measures_max"));
+            const double last = std::abs(get("measures_final"));
+            if (!(last < 0.5 * peak))
+                c.fail("run.t_end", "strength test " + std::to_string(n) +
+                                        ": the sample still carries " +
+                                        std::to_string(last / peak * 100.0) +
+                                        " % of its peak at the end: it has not broken; "
+                                        "raise run.t_end");
+            out.push_back(peak * per_newton);
+        }
+        return out;
+    };
+    auto mean = [](const std::vector<double>& v) {
+        double m = 0.0;
+        for (const double x : v)
+            m += x;
+        return m / static_cast<double>(v.size());
+    };
+    auto scatter = [&](const std::vector<double>& v) {
+        const double m = mean(v);
+        double var = 0.0;
+        for (const double x : v)
+            var += (x - m) * (x - m);
+        return v.size() > 1 ? std::sqrt(var / static_cast<double>(v.size() - 1)) / m : 0.0;
+    };
+    auto note = [&](const std::string& what, double micro, double m, double target) {
+        std::ostringstream os;
+        os.precision(5);
+        os << what << ": sigma_f_mu " << micro / 1e6 << " MPa -> " << m / 1e6 << " MPa over "
+           << seeds.size() << " packing(s) (target " << target / 1e6 << " MPa)";
+        tests.note(os.str());
+    };
+
+    const double target = values.front();
+    double micro = micro0;
+    std::vector<double> reached;
+    nlohmann::json rounds = nlohmann::json::array();
+    for (int round = 1;; ++round) {
+        reached = strengths(micro / micro0, {"micro.failure_stress=" + exact(micro)});
+        const double m = mean(reached);
+        note("strength round " + std::to_string(round), micro, m, target);
+        rounds.push_back({{"failure_stress_Pa", micro}, {"strengths_Pa", reached}});
+        if (std::abs(m / target - 1.0) <= tolerance) break;
+        if (round == 6)
+            throw std::runtime_error("strength calibration: still " +
+                                     std::to_string(100.0 * (m / target - 1.0)) +
+                                     " % from the target after 6 rounds");
+        micro *= target / m;
+    }
+    const double ratio = mean(reached) / micro;
+    std::vector<double> micro_table;
+    for (const double v : values)
+        micro_table.push_back(v / ratio);
+    nlohmann::json j = {{"target_strength_Pa", target},
+                        {"failure_stress_Pa", micro},
+                        {"reached_strength_Pa", mean(reached)},
+                        {"strengths_Pa", reached},
+                        {"seeds", seeds},
+                        {"scatter", scatter(reached)},
+                        {"macro_over_micro", ratio},
+                        {"rounds", rounds},
+                        {"failure_stress_temperatures", temps},
+                        {"failure_stress_values", micro_table}};
+    if (temps.size() > 1) {
+        // The check: the case heated uniformly to the last temperature, its beams'
+        // stiffness and strength following their temperature.
+        auto effects = c.strings("effects.list");
+        for (const char* e : {"conduction", "temperature_stiffness", "temperature_strength"})
+            if (std::find(effects.begin(), effects.end(), e) == effects.end()) effects.push_back(e);
+        std::string list = "effects.list=[";
+        for (const auto& e : effects)
+            list += "\"" + e + "\",";
+        list.back() = ']';
+        auto table = [&](const std::string& key, const std::vector<double>& v) {
+            std::string t = key + "=[";
+            for (const double x : v)
+                t += exact(x) + ",";
+            t.back() = ']';
+            return t;
+        };
+        const double hot_target = values.back(), hot_micro = micro_table.back();
+        // Softer hot beams need more displacement to the same stress: half as much
+        // time again lets the sample break.
+        const auto hot = strengths(hot_micro / micro0,
+                                   {list, "thermal.initial_temperature=" + exact(temps.back()),
+                                    "run.t_end=" + exact(1.5 * c.real("run.t_end")),
+                                    table("micro.failure_stress_temperatures", temps),
+                                    table("micro.failure_stress_values", micro_table)});
+        note("check at " + exact(temps.back()) + " C", hot_micro, mean(hot), hot_target);
+        j["check_temperature_C"] = temps.back();
+        j["check_target_Pa"] = hot_target;
+        j["check_strengths_Pa"] = hot;
+        j["check_reached_Pa"] = mean(hot);
+    }
+    tests.done("(" + std::to_string(n) + " strength tests)");
+    j["strength_tests"] = n;
+    return j;
+}
+
 } // namespace
 
 fs::path calibrate_case(const RunOptions& options) {
@@ -181,6 +348,7 @@ fs::path calibrate_case(const RunOptions& options) {
     core::Progress tests("calibration", options.quiet);
     fs::create_directories(prep.out);
     nlohmann::json j = test == "conduction" ? calibrate_conduction(options, prep, tests)
+                       : test == "strength" ? calibrate_strength(options, prep, tests)
                                             : calibrate_beams(options, prep, tests);
     j["case"] = c.string("case.name");
     j["test"] = test.empty() ? "built-in tensile" : test;

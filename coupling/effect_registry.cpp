@@ -79,12 +79,13 @@ std::vector<Effect> make_registry() {
          build_two_zone,
          check_two_zone});
     add({"failure",
-         "beams break when sigma_vm > C sigma_f_mu; elements left without beams become "
-         "third body",
+         "beams break when sigma_vm > C sigma_f_mu (or by Coulomb-Mohr: "
+         "micro.failure_criterion); elements left without beams become third body",
          "mechanics",
          {{"beams", "only beams break"}},
          {},
-         {"micro.failure_stress", "micro.failure_constant"},
+         {"micro.failure_stress", "micro.failure_constant", "micro.failure_criterion",
+          "micro.compressive_ratio"},
          "third-body flags, intact beams per element, the wear measures",
          true,
          build_failure});
@@ -281,10 +282,13 @@ std::vector<Effect> make_registry() {
     const char* const kSetHeat = "a set's heat needs the temperatures";
     condition("fix", "condition: the set's translations (axes) and rotation held", "mechanics", {},
               {"condition.*.axes", "condition.*.rotation"}, true, build_fix, check_fix, "motion");
-    condition("velocity", "condition: the set moves at a prescribed velocity (times a ramp)",
+    condition("velocity",
+              "condition: the set moves at a prescribed velocity (times a ramp) along its "
+              "axes (all three by default)",
               "mechanics", {},
-              {"condition.*.velocity", "condition.*.ramp_times", "condition.*.ramp_factors"}, true,
-              build_velocity, check_velocity, "motion");
+              {"condition.*.velocity", "condition.*.axes", "condition.*.ramp_times",
+               "condition.*.ramp_factors"},
+              true, build_velocity, check_velocity, "motion");
     condition("force",
               "condition: a total force on the set (times a ramp), shared equally or by "
               "area",

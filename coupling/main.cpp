@@ -55,8 +55,9 @@ int main(int argc, char** argv) {
     check->add_option("case", opt.case_file, "Case file (TOML)")->required();
     check->add_option("--set", opt.overrides, "Override a key (repeatable)");
 
-    auto* calib = app.add_subcommand(
-        "calibrate", "Fit r_mu and E_mu to [calibration] by the virtual tensile test");
+    auto* calib =
+        app.add_subcommand("calibrate", "Fit [calibration]: r_mu and E_mu (tensile test), r_th "
+                                        "(conduction bar) or sigma_f_mu (strength test)");
     calib->add_option("case", opt.case_file, "Case file (TOML) with a box or cylinder body")
         ->required();
     calib->add_option("-o,--output", opt.output_dir, "Results directory");

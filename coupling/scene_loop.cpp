@@ -96,12 +96,26 @@ nlohmann::json measures(Scene& s) {
     if (s.measures && s.output.series.rows() > 0) {
         const auto& cols = s.output.series.columns();
         const auto& v = s.output.series.values();
-        const size_t last = (s.output.series.rows() - 1) * cols.size();
+        const size_t rows = s.output.series.rows();
         const size_t first = cols.size() - s.measures->columns().size();
-        nlohmann::json f;
-        for (size_t k = first; k < cols.size(); ++k)
-            f[cols[k].csv_name] = v[last + k] * cols[k].csv_scale + cols[k].csv_offset;
+        nlohmann::json f, lo, hi;
+        for (size_t k = first; k < cols.size(); ++k) {
+            auto value = [&](size_t row) {
+                return v[row * cols.size() + k] * cols[k].csv_scale + cols[k].csv_offset;
+            };
+            f[cols[k].csv_name] = value(rows - 1);
+            // Over the rows written (a peak is as fine as run.output_interval).
+            double a = value(0), b = a;
+            for (size_t r = 1; r < rows; ++r) {
+                a = std::min(a, value(r));
+                b = std::max(b, value(r));
+            }
+            lo[cols[k].csv_name] = a;
+            hi[cols[k].csv_name] = b;
+        }
         m["measures_final"] = f;
+        m["measures_min"] = lo;
+        m["measures_max"] = hi;
     }
     if (!s.restarted_from.empty()) {
         m["restarted_from"] = s.restarted_from;

@@ -103,17 +103,29 @@ void check_set_convection(const core::CaseFile& c, const std::string& name) {
     require(c, name, "area", "the surface the set stands for");
 }
 
-void build_fix(Scene& s, const std::string& name) {
-    unsigned char bits = s.c.boolean(key(name, "rotation")) ? mechanics::FixRotation : 0;
+unsigned char axis_bits(const Scene& s, const std::string& name) {
+    unsigned char bits = 0;
     for (const auto& a : s.c.strings(key(name, "axes")))
         bits |= a == "x" ? mechanics::FixX : a == "y" ? mechanics::FixY : mechanics::FixZ;
+    return bits;
+}
+
+void build_fix(Scene& s, const std::string& name) {
+    const unsigned char bits =
+        axis_bits(s, name) | (s.c.boolean(key(name, "rotation")) ? mechanics::FixRotation : 0);
     for (const Index i : members(s, name))
         s.mech->s.fixed[i] |= bits;
 }
 
+// Without axes, all three translations move as prescribed (the set is carried); with
+// them, only those (a frictionless platen: the others stay free).
 void build_velocity(Scene& s, const std::string& name) {
+    const unsigned char bits = axis_bits(s, name);
     s.mech->velocities.push_back(
-        {members(s, name), vec(s.c, key(name, "velocity")), ramp(s.c, name)});
+        {members(s, name), vec(s.c, key(name, "velocity")), ramp(s.c, name),
+         bits != 0
+             ? bits
+             : static_cast<unsigned char>(mechanics::FixX | mechanics::FixY | mechanics::FixZ)});
 }
 
 void build_force(Scene& s, const std::string& name) {

@@ -57,14 +57,24 @@ inline Section section(double rb) {
 }
 
 struct Stress {
-    double sigma, tau, von_mises;
+    double sigma, tau, von_mises, bending;
 };
 [[gnu::always_inline]] inline Stress stress(const Kinematics& k, double rb) {
     const Section c = section(rb);
     const double bend = std::sqrt(std::max(k.mi.squaredNorm(), k.mj.squaredNorm()));
-    const double sigma = k.axial / c.area + bend * rb / c.inertia;
+    const double bending = bend * rb / c.inertia;
+    const double sigma = k.axial / c.area + bending;
     const double tau = std::abs(k.torsion) * rb / c.polar;
-    return {sigma, tau, std::sqrt(sigma * sigma + 3.0 * tau * tau)};
+    return {sigma, tau, std::sqrt(sigma * sigma + 3.0 * tau * tau), bending};
+}
+
+/// Coulomb-Mohr's equivalent tensile stress of the worse extreme fibre (header).
+inline double coulomb_mohr(const Stress& st, double inverse_ratio) {
+    auto fibre = [&](double s) {
+        const double r = std::sqrt(0.25 * s * s + st.tau * st.tau);
+        return 0.5 * s + r - inverse_ratio * (0.5 * s - r);
+    };
+    return std::max(fibre(st.sigma), fibre(st.sigma - 2.0 * st.bending));
 }
 } // namespace
 
@@ -174,6 +184,13 @@ void CohesiveBeams::set_youngs_modulus(Index k, double e) {
     b.gj = g * c.polar;
 }
 
+void CohesiveBeams::set_failure_criterion(FailureCriterion c, double compressive_ratio) {
+    if (!(compressive_ratio >= 1.0))
+        throw std::invalid_argument("the compressive strength ratio must be at least 1");
+    criterion_ = c;
+    inverse_ratio_ = 1.0 / compressive_ratio;
+}
+
 void CohesiveBeams::set_strength(Index k, double s) {
     breakable_ += (std::isfinite(s) ? 1 : 0) - (std::isfinite(strength_[k]) ? 1 : 0);
     strength_[k] = s;
@@ -188,8 +205,13 @@ void CohesiveBeams::loads_of_one(const ElementState& s, Index k, Load* out,
     l.fj = -m.axial * m.n + m.d.cross(m.mi + m.mj) / (m.len * m.len);
     l.mi = m.mi + m.torsion * m.n;
     l.mj = m.mj - m.torsion * m.n;
-    if constexpr (kCheckStrength)
-        if (stress(m, rb_[k]).von_mises > strength_[k]) over->push_back(k);
+    if constexpr (kCheckStrength) {
+        const Stress st = stress(m, rb_[k]);
+        const double eq = criterion_ == FailureCriterion::VonMises
+                              ? st.von_mises
+                              : coulomb_mohr(st, inverse_ratio_);
+        if (eq > strength_[k]) over->push_back(k);
+    }
 }
 
 template <bool kCheckStrength>
@@ -269,15 +291,27 @@ void CohesiveBeams::loads_of_four(const ElementState& s, Index k0, Load* out,
         const __m256d si = dot(mi, mi), sj = dot(mj, mj);
         const __m256d bend =
             _mm256_sqrt_pd(_mm256_blendv_pd(si, sj, _mm256_cmp_pd(si, sj, _CMP_LT_OQ)));
-        const __m256d sigma = add(div(axial, area), div(mul(bend, rb), inertia));
+        const __m256d bending = div(mul(bend, rb), inertia);
+        const __m256d sigma = add(div(axial, area), bending);
         const __m256d abs_t = _mm256_andnot_pd(_mm256_set1_pd(-0.0), torsion);
         const __m256d tau = div(mul(abs_t, rb), polar);
-        const __m256d vm =
-            _mm256_sqrt_pd(add(mul(sigma, sigma), mul(mul(_mm256_set1_pd(3.0), tau), tau)));
-        const int over_mask =
-            _mm256_movemask_pd(_mm256_cmp_pd(vm, _mm256_loadu_pd(&strength_[k0]), _CMP_GT_OQ));
-        for (int l = 0; l < 4; ++l)
-            if (over_mask & (1 << l)) over->push_back(k0 + l);
+        if (criterion_ == FailureCriterion::VonMises) {
+            const __m256d vm =
+                _mm256_sqrt_pd(add(mul(sigma, sigma), mul(mul(_mm256_set1_pd(3.0), tau), tau)));
+            const int over_mask =
+                _mm256_movemask_pd(_mm256_cmp_pd(vm, _mm256_loadu_pd(&strength_[k0]), _CMP_GT_OQ));
+            for (int l = 0; l < 4; ++l)
+                if (over_mask & (1 << l)) over->push_back(k0 + l);
+        } else {
+            alignas(32) double st[3][4];
+            _mm256_store_pd(st[0], sigma);
+            _mm256_store_pd(st[1], tau);
+            _mm256_store_pd(st[2], bending);
+            for (int l = 0; l < 4; ++l)
+                if (coulomb_mohr({st[0][l], st[1][l], 0.0, st[2][l]}, inverse_ratio_) >
+                    strength_[k0 + l])
+                    over->push_back(k0 + l);
+        }
     }
 #else
     for (Index l = 0; l < 4; ++l)
@@ -430,16 +464,20 @@ void CohesiveBeams::update_stress(const ElementState& s) {
     sigma_vm_.resize(hot_.size());
     sigma_.resize(hot_.size());
     tau_.resize(hot_.size());
+    const bool coulomb = criterion_ == FailureCriterion::CoulombMohr;
+    if (coulomb) sigma_eq_.resize(hot_.size());
 #pragma omp parallel for schedule(static)
     for (Index k = 0; k < nb; ++k) {
         if (broken_[k]) {
             sigma_vm_[k] = sigma_[k] = tau_[k] = 0.0;
+            if (coulomb) sigma_eq_[k] = 0.0;
             continue;
         }
         const Stress st = stress(kinematics(hot_[k], s), rb_[k]);
         sigma_[k] = st.sigma;
         tau_[k] = st.tau;
         sigma_vm_[k] = st.von_mises;
+        if (coulomb) sigma_eq_[k] = coulomb_mohr(st, inverse_ratio_);
     }
 }
 
@@ -485,12 +523,12 @@ std::size_t CohesiveBeams::memory_bytes() const {
                     capacity_bytes(j_) + capacity_bytes(rb_) + capacity_bytes(e_) +
                     capacity_bytes(nu_) + capacity_bytes(strength_) + capacity_bytes(break_time_) +
                     capacity_bytes(sigma_vm_) + capacity_bytes(sigma_) + capacity_bytes(tau_) +
-                    capacity_bytes(broken_) + capacity_bytes(halo_load_) +
-                    capacity_bytes(inc_.offset) + capacity_bytes(inc_.beam) +
-                    capacity_bytes(schedule_.slot_chunk) + capacity_bytes(schedule_.chunk_element) +
-                    capacity_bytes(schedule_.chunk_beam) + capacity_bytes(schedule_.compute) +
-                    capacity_bytes(schedule_.slot_halo) + capacity_bytes(schedule_.halo) +
-                    capacity_bytes(schedule_.gather);
+                    capacity_bytes(sigma_eq_) + capacity_bytes(broken_) +
+                    capacity_bytes(halo_load_) + capacity_bytes(inc_.offset) +
+                    capacity_bytes(inc_.beam) + capacity_bytes(schedule_.slot_chunk) +
+                    capacity_bytes(schedule_.chunk_element) + capacity_bytes(schedule_.chunk_beam) +
+                    capacity_bytes(schedule_.compute) + capacity_bytes(schedule_.slot_halo) +
+                    capacity_bytes(schedule_.halo) + capacity_bytes(schedule_.gather);
     for (const auto& over : over_)
         n += capacity_bytes(over);
     return n;

@@ -16,6 +16,11 @@
 // F_i = -F_j, so linear and angular momentum are conserved to round-off.
 // Stress (MODEL.md section 2): sigma = N/A + max(|M_i|, |M_j|) r_b / I,
 // tau = |M_t| r_b / J, sigma_vm = sqrt(sigma^2 + 3 tau^2).
+// The Coulomb-Mohr criterion (a brittle material, compression stronger than tension)
+// instead reads both extreme fibres, s = N/A +- |M| r_b / I with the same tau: their
+// principal stresses sigma_1,3 = s/2 +- sqrt(s^2/4 + tau^2) and the equivalent
+// tensile stress sigma_1 - sigma_3 / m, m = sigma_c / sigma_t; the larger of the two
+// fibres' is compared with the beam's (tensile) strength.
 #include "core/beam_store.hpp"
 #include "core/element_store.hpp"
 #include "core/incidence.hpp"
@@ -26,6 +31,9 @@
 #include <vector>
 
 namespace abrade::mechanics {
+
+/// What a beam's stress is compared with its strength by (MODEL.md section 2).
+enum class FailureCriterion { VonMises, CoulombMohr };
 
 struct BeamSection {
     double radius_ratio = 0.445; ///< r_mu: r_b = r_mu (R_i + R_j) / 2
@@ -72,6 +80,13 @@ class CohesiveBeams final : public core::StateOwner {
 
     void set_youngs_modulus(Index k, double e);
     void set_strength(Index k, double s);
+    /// How stress meets strength: von Mises (the paper), or Coulomb-Mohr with the
+    /// compressive strength `compressive_ratio` times the tensile one (the strength).
+    void set_failure_criterion(FailureCriterion c, double compressive_ratio);
+    /// The stress a beam's strength is compared with, of the last update_stress.
+    const std::vector<double>& equivalent_stress() const {
+        return criterion_ == FailureCriterion::VonMises ? sigma_vm_ : sigma_eq_;
+    }
     /// Beam k's free length now, m (effect thermal_expansion; the packed length at start).
     void set_rest_length(Index k, double l0) { hot_[k].l0 = l0; }
     /// For a restart: the failure state as a checkpoint holds it.
@@ -170,7 +185,9 @@ class CohesiveBeams final : public core::StateOwner {
     std::vector<Load> load_;
     std::vector<Index> i_, j_; ///< ends, for callers (the kernel reads hot_)
     std::vector<double> rb_, e_, nu_, strength_, break_time_; ///< section radius, E_mu, ...
-    std::vector<double> sigma_vm_, sigma_, tau_;              ///< only after update_stress
+    std::vector<double> sigma_vm_, sigma_, tau_, sigma_eq_;   ///< only after update_stress
+    FailureCriterion criterion_ = FailureCriterion::VonMises;
+    double inverse_ratio_ = 1.0; ///< sigma_t / sigma_c, Coulomb-Mohr
     std::vector<unsigned char> broken_;
     Index breakable_ = 0; ///< beams with a finite strength
     bool one_at_a_time_ = false;

@@ -10,9 +10,18 @@ double Damping::apply(ElementState& s) const {
     for (const Index i : set) {
         Vec3 df = -viscous * s.mass[i] * s.v[i];
         Vec3 dm = -viscous * s.inertia[i] * s.w[i];
+        // A held degree of freedom moves as prescribed: damping it would only
+        // falsify the force it reads (a platen's reaction) and the energy taken out.
+        const unsigned char held = s.fixed[i];
         for (int a = 0; a < 3; ++a) {
-            df[a] -= local * std::abs(s.f[i][a]) * sign(s.v[i][a]);
-            dm[a] -= local * std::abs(s.torque[i][a]) * sign(s.w[i][a]);
+            if (held & (FixX << a))
+                df[a] = 0.0;
+            else
+                df[a] -= local * std::abs(s.f[i][a]) * sign(s.v[i][a]);
+            if (held & FixRotation)
+                dm[a] = 0.0;
+            else
+                dm[a] -= local * std::abs(s.torque[i][a]) * sign(s.w[i][a]);
         }
         s.f[i] += df;
         s.torque[i] += dm;

@@ -1,7 +1,8 @@
 #pragma once
 // Damping on a set of elements ([damping]): Cundall's local damping (each force and
 // torque component reduced by `local` times its magnitude against the velocity) and
-// viscous damping (-viscous m v, -viscous I w). Applied to the step's forces once
+// viscous damping (-viscous m v, -viscous I w), on the degrees of freedom not held
+// (a held one moves as prescribed). Applied to the step's forces once
 // they are summed; the integrator's own local damping (IntegratorSettings) acts on
 // every element and serves the calibrations.
 #include "mechanics/element_state.hpp"

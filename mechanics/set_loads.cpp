@@ -17,19 +17,24 @@ double Ramp::operator()(double t) const {
 
 void PrescribedVelocity::hold(ElementState& s) const {
     for (const Index i : set)
-        s.fixed[i] |= FixX | FixY | FixZ;
+        s.fixed[i] |= axes;
 }
 
 void PrescribedVelocity::apply(ElementState& s, double t_mid) const {
     const Vec3 v = ramp(t_mid) * velocity;
     for (const Index i : set)
-        s.v[i] = v;
+        for (int a = 0; a < 3; ++a)
+            if (axes & (FixX << a)) s.v[i][a] = v[a];
 }
 
 double PrescribedVelocity::power(const ElementState& s) const {
     double p = 0.0;
-    for (const Index i : set)
-        p += std::abs(s.f[i].dot(s.v[i]));
+    for (const Index i : set) {
+        double fv = 0.0;
+        for (int a = 0; a < 3; ++a)
+            if (axes & (FixX << a)) fv += s.f[i][a] * s.v[i][a];
+        p += std::abs(fv);
+    }
     return p;
 }
 

@@ -19,7 +19,8 @@ struct PrescribedVelocity {
     std::vector<Index> set;
     Vec3 velocity = Vec3::Zero();
     Ramp ramp;
-    /// Holds the set's translations (once, at build).
+    unsigned char axes = FixX | FixY | FixZ; ///< the translations driven
+    /// Holds the set's driven translations (once, at build).
     void hold(ElementState& s) const;
     /// Before the step that ends at t: the set's velocity at its middle.
     void apply(ElementState& s, double t_mid) const;

@@ -24,3 +24,10 @@ add_dependencies(verification_physical_scene abrade)
 abrade_test(verification_thermal_expansion verification SOURCES test_thermal_expansion.cpp
             LIBS abrade_core)
 add_dependencies(verification_thermal_expansion abrade)
+# Strength tests to failure as cases (tension, and its calibration); minutes under the
+# sanitizers, so that build leaves them out.
+if(NOT ABRADE_SANITIZE)
+  abrade_test(verification_strength verification SOURCES test_strength.cpp
+              LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(verification_strength abrade)
+endif()

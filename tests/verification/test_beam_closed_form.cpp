@@ -165,6 +165,56 @@ TEST(BeamClosedForm, BreaksOnlyAboveItsStrength) {
     EXPECT_EQ(beams.apply_failure(2e-6), std::vector<Index>{0});
 }
 
+// Coulomb-Mohr with m = 10: a beam in tension breaks at its strength, one in
+// compression only at ten times it (von Mises breaks both at the strength), one in
+// torsion at sigma_t / (1 + 1/m); one under a pure moment reads its tensile fibre.
+TEST(BeamClosedForm, CoulombMohrTellsTensionFromCompression) {
+    const double m = 10.0, strain = 2e-4, s0 = kE * strain;
+    auto breaks = [](Pair& p, CohesiveBeams& beams, double strength) {
+        beams.set_strength(0, strength);
+        beams.add_forces(p.s);
+        return !beams.apply_failure(1e-6).empty();
+    };
+    for (const double sign : {1.0, -1.0}) {
+        Pair p;
+        CohesiveBeams beams(p.store, p.elements, {kRatio, kE, kNu});
+        beams.set_failure_criterion(FailureCriterion::CoulombMohr, m);
+        p.s.x[1] = Vec3((1 + sign * strain) * p.length(), 0, 0);
+        beams.update_stress(p.s);
+        const double expected = sign > 0 ? s0 : s0 / m;
+        expect_rel(beams.equivalent_stress()[0], expected, 1e-9);
+        EXPECT_FALSE(breaks(p, beams, expected * (1 + 1e-9))) << "sign " << sign;
+        EXPECT_TRUE(breaks(p, beams, expected * (1 - 1e-9))) << "sign " << sign;
+        CohesiveBeams vm(p.store, p.elements, {kRatio, kE, kNu});
+        EXPECT_TRUE(breaks(p, vm, 0.5 * s0)) << "von Mises, sign " << sign;
+    }
+    {
+        Pair p;
+        CohesiveBeams beams(p.store, p.elements, {kRatio, kE, kNu});
+        beams.set_failure_criterion(FailureCriterion::CoulombMohr, m);
+        const double angle = 1e-4;
+        p.s.q[1] = Quat(Eigen::AngleAxisd(angle, Vec3::UnitX()));
+        beams.update_stress(p.s);
+        const double tau = beams.shear_stress()[0];
+        ASSERT_GT(tau, 0.0);
+        expect_rel(tau, p.shear_modulus() * angle / p.length() * p.rb(), 1e-6);
+        expect_rel(beams.equivalent_stress()[0], tau * (1 + 1 / m), 1e-9);
+    }
+    {
+        Pair p;
+        CohesiveBeams beams(p.store, p.elements, {kRatio, kE, kNu});
+        beams.set_failure_criterion(FailureCriterion::CoulombMohr, m);
+        p.s.q[1] = Quat(Eigen::AngleAxisd(1e-4, Vec3::UnitZ()));
+        beams.update_stress(p.s);
+        // No axial force: the tensile fibre carries +|M| r / I, the worse of the two.
+        expect_rel(beams.equivalent_stress()[0], beams.normal_stress()[0], 1e-9);
+    }
+    Pair p;
+    CohesiveBeams beams(p.store, p.elements, {kRatio, kE, kNu});
+    EXPECT_THROW(beams.set_failure_criterion(FailureCriterion::CoulombMohr, 0.5),
+                 std::invalid_argument);
+}
+
 TEST(BeamClosedForm, ObjectiveUnderLargeRigidRotation) {
     Pair p;
     const Vec3 u(1e-10, 2e-10, -1e-10), theta(1e-5, -2e-5, 3e-5);
@@ -201,7 +251,7 @@ TEST(BeamClosedForm, ObjectiveUnderLargeRigidRotation) {
 // kernel computes, bit for bit: on a packed body with every element moved and
 // turned at random, some beams broken (so groups take both paths) and strengths
 // spread around the stresses (so the failure check takes both branches).
-TEST(BeamClosedForm, FourAtATimeMatchesOneAtATimeBitForBit) {
+static void four_at_a_time_matches_one_at_a_time(FailureCriterion criterion) {
     core::PackingParams p;
     p.shape.kind = core::ShapeKind::Sphere;
     p.shape.radius = 30e-6;
@@ -217,10 +267,12 @@ TEST(BeamClosedForm, FourAtATimeMatchesOneAtATimeBitForBit) {
     CohesiveBeams four(body.beams, body.elements, {kRatio, kE, kNu});
     CohesiveBeams one(body.beams, body.elements, {kRatio, kE, kNu});
     one.set_one_at_a_time(true);
+    four.set_failure_criterion(criterion, 8.0);
+    one.set_failure_criterion(criterion, 8.0);
     ASSERT_GT(four.size(), 1000);
     // Strengths from the stresses of this state: about half the beams are over.
     four.update_stress(s);
-    std::vector<double> vm = four.von_mises();
+    std::vector<double> vm = four.equivalent_stress();
     std::vector<double> sorted = vm;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     const double median = sorted[sorted.size() / 2];
@@ -248,4 +300,11 @@ TEST(BeamClosedForm, FourAtATimeMatchesOneAtATimeBitForBit) {
             EXPECT_LT(broke4.size(), static_cast<size_t>(four.size()) * 3 / 4);
         }
     }
+}
+
+TEST(BeamClosedForm, FourAtATimeMatchesOneAtATimeBitForBit) {
+    four_at_a_time_matches_one_at_a_time(FailureCriterion::VonMises);
+}
+TEST(BeamClosedForm, FourAtATimeMatchesOneAtATimeBitForBitCoulombMohr) {
+    four_at_a_time_matches_one_at_a_time(FailureCriterion::CoulombMohr);
 }

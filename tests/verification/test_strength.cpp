@@ -1,0 +1,79 @@
+// Strength from virtual tests to failure (issue 19): the direct tension case
+// (cases/verification/strength_tension.toml) pulled until it breaks, and `abrade
+// calibrate` finding the micro failure stress that gives a macro strength. The
+// scatter over packings, the size trend, compression and the three-point bend are a
+// study (scripts/strength_study.sh, docs/validation.md), not tests.
+#include "tests/test_util.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+
+using namespace abrade::test;
+namespace fs = std::filesystem;
+
+namespace {
+nlohmann::json read_json(const fs::path& p) {
+    return nlohmann::json::parse(std::ifstream(p));
+}
+} // namespace
+
+// One packing, to 267 MPa: the test is linear in the beams' strength, so the ratio of
+// macro to micro strength of the first trial (at the paper's 1 GPa) predicts the
+// answer within 2 %, and the calibration reaches its target within its tolerance.
+TEST(StrengthTests, CalibrateScalesTheFailureStressToATensileStrength) {
+    const fs::path file = source_dir() / "cases/verification/strength_tension.toml";
+    const fs::path out = temp_dir("calibrate_strength");
+    const auto r = run_abrade("calibrate " + file.string() + " -q -o " + out.string() +
+                              " --set calibration.seeds=[1]");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto j = read_json(out / "calibration.json");
+    const double target = j["target_strength_Pa"], reached = j["reached_strength_Pa"];
+    const auto& first = j["rounds"][0];
+    const double first_ratio =
+        first["strengths_Pa"][0].get<double>() / first["failure_stress_Pa"].get<double>();
+    const double ratio = j["macro_over_micro"];
+    std::printf("tension, seed 1: %.2f MPa per GPa of sigma_f_mu at 1 GPa, %.2f at the "
+                "calibrated %.0f MPa (%d runs); reached %.1f MPa (target %.1f)\n",
+                first_ratio * 1e3, ratio * 1e3, j["failure_stress_Pa"].get<double>() / 1e6,
+                j["strength_tests"].get<int>(), reached / 1e6, target / 1e6);
+    EXPECT_NEAR(reached, target, 0.005 * target);
+    EXPECT_NEAR(ratio, first_ratio, 0.02 * first_ratio);
+    EXPECT_EQ(first["failure_stress_Pa"].get<double>(), 1e9);
+}
+
+// A run too short to break the sample is refused by name, not read as a strength.
+TEST(StrengthTests, CalibrateRefusesASampleThatHasNotBroken) {
+    const fs::path file = source_dir() / "cases/verification/strength_tension.toml";
+    const fs::path out = temp_dir("calibrate_strength_short");
+    const auto r = run_abrade("calibrate " + file.string() + " -q -o " + out.string() +
+                              " --set calibration.seeds=[1] --set run.t_end=0.2e-6");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("it has not broken; raise run.t_end"), std::string::npos) << r.output;
+}
+
+// The tension case's platens are frictionless and their reaction is the beams' pull:
+// before the first break the sample's stress over its middle's strain is the
+// tensile case's E (443.5 GPa, a static test of the same body) within 1 % (local
+// damping on a moving platen once doubled its reading: damping now skips held
+// degrees of freedom).
+TEST(StrengthTests, TensionIsQuasiStaticBeforeItBreaks) {
+    const fs::path file = source_dir() / "cases/verification/strength_tension.toml";
+    const fs::path out = temp_dir("strength_elastic");
+    const auto r = run_abrade("run " + file.string() + " -q -o " + out.string() +
+                              " --set run.t_end=0.3e-6 --set 'effects.list=[\"beams\"]'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const fs::path tensile = temp_dir("strength_elastic_static");
+    const auto t = run_abrade("run " + (source_dir() / "cases/verification/tensile.toml").string() +
+                              " -q -o " + tensile.string());
+    ASSERT_EQ(t.exit_code, 0) << t.output;
+    const double e_static = -csv_last(tensile / "series.csv", "top.force_z_sum") / 3.6e-9 /
+                            csv_last(tensile / "series.csv", "middle.strain_zz");
+    const double e = -csv_last(out / "series.csv", "top.force_z_sum") / 3.6e-9 /
+                     csv_last(out / "series.csv", "middle.strain_zz");
+    std::printf("pulled at 0.01 m/s: E %.1f GPa; static tensile case %.1f GPa\n", e / 1e9,
+                e_static / 1e9);
+    EXPECT_NEAR(e, e_static, 0.01 * e_static);
+}
