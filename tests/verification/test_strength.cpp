@@ -77,3 +77,28 @@ TEST(StrengthTests, TensionIsQuasiStaticBeforeItBreaks) {
                 e_static / 1e9);
     EXPECT_NEAR(e, e_static, 0.01 * e_static);
 }
+
+// The bend case carries the micro strength calibrated on alumina's flexural strength
+// (Munro 1997: 380 MPa at 20 C, 300 MPa at 1,200 C): over three packings its
+// flexural strength is within 5 % of the table at 20 C (as the case stands) and at
+// 1,200 C (the bar heated uniformly, its beams' stiffness and strength following
+// their temperature, the micro table the macro one over the ratio found cold).
+TEST(StrengthTests, BendCalibratedOnAluminaHoldsItsTableColdAndHot) {
+    const fs::path file = source_dir() / "cases/verification/strength_bend.toml";
+    const fs::path out = temp_dir("calibrate_bend");
+    const auto r = run_abrade("calibrate " + file.string() + " -q -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto j = read_json(out / "calibration.json");
+    ASSERT_EQ(j["seeds"].size(), 3u);
+    const double cold = j["rounds"][0]["strengths_Pa"][0].get<double>() +
+                        j["rounds"][0]["strengths_Pa"][1].get<double>() +
+                        j["rounds"][0]["strengths_Pa"][2].get<double>();
+    const double hot = j["check_reached_Pa"];
+    std::printf("bend at the case's %.1f MPa: %.1f MPa (target 380); at 1,200 C: %.1f MPa "
+                "(target 300); scatter %.1f %%\n",
+                j["rounds"][0]["failure_stress_Pa"].get<double>() / 1e6, cold / 3 / 1e6, hot / 1e6,
+                100 * j["scatter"].get<double>());
+    EXPECT_NEAR(cold / 3, 380e6, 0.05 * 380e6);
+    EXPECT_EQ(j["check_temperature_C"].get<double>(), 1200.0);
+    EXPECT_NEAR(hot, 300e6, 0.05 * 300e6);
+}
