@@ -165,8 +165,10 @@ std::vector<KeySpec> make_keys() {
         "failure: what a beam's stress is compared with its strength by: von_mises (the "
         "paper's, sigma_vm = sqrt(sigma^2 + 3 tau^2), tension and compression alike) or "
         "coulomb_mohr (brittle: at both extreme fibres, sigma_1 - sigma_3 / m against the "
-        "strength, which is then the tensile one; m = micro.compressive_ratio).")
-        .choices = {"coulomb_mohr", "von_mises"};
+        "strength, which is then the tensile one; m = micro.compressive_ratio) or "
+        "axial_coulomb_mohr (the same on the section as a whole: s = N / A, tau = |V| / A + "
+        "|M_t| r_b / J, bending left out).")
+        .choices = {"axial_coulomb_mohr", "coulomb_mohr", "von_mises"};
     range(add("micro.compressive_ratio", T::Real, "-", "10.0",
               "coulomb_mohr: m, the beams' compressive over tensile strength (alumina about "
               "10)."),

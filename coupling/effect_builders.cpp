@@ -35,8 +35,11 @@ void build_two_zone(Scene& s) {
 void build_failure(Scene& s) {
     CohesiveBeams& b = *s.mech->beams;
     const double strength = s.c.real("micro.failure_constant") * s.c.real("micro.failure_stress");
-    if (s.c.string("micro.failure_criterion") == "coulomb_mohr")
-        b.set_failure_criterion(FailureCriterion::CoulombMohr, s.c.real("micro.compressive_ratio"));
+    const std::string criterion = s.c.string("micro.failure_criterion");
+    if (criterion != "von_mises")
+        b.set_failure_criterion(criterion == "coulomb_mohr" ? FailureCriterion::CoulombMohr
+                                                            : FailureCriterion::AxialCoulombMohr,
+                                s.c.real("micro.compressive_ratio"));
     for (Index k = 0; k < b.size(); ++k)
         if (s.breakable_beams.empty() || s.breakable_beams[k]) b.set_strength(k, strength);
     s.failure = true;

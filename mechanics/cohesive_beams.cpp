@@ -76,6 +76,29 @@ inline double coulomb_mohr(const Stress& st, double inverse_ratio) {
     };
     return std::max(fibre(st.sigma), fibre(st.sigma - 2.0 * st.bending));
 }
+
+/// The same envelope on the beam's section as a whole (header): s = N / A, tau =
+/// |V| / A + |M_t| r_b / J, the bending moments left out.
+inline double axial_coulomb_mohr(const Kinematics& k, double rb, double inverse_ratio) {
+    const Section c = section(rb);
+    const double s = k.axial / c.area;
+    const double shear = k.n.cross(k.mi + k.mj).norm() / k.len;
+    const double tau = shear / c.area + std::abs(k.torsion) * rb / c.polar;
+    const double r = std::sqrt(0.25 * s * s + tau * tau);
+    return 0.5 * s + r - inverse_ratio * (0.5 * s - r);
+}
+/// The stress a beam's strength is compared with, by the criterion.
+inline double equivalent(FailureCriterion c, double inverse_ratio, const Kinematics& m, double rb) {
+    switch (c) {
+    case FailureCriterion::VonMises:
+        return stress(m, rb).von_mises;
+    case FailureCriterion::CoulombMohr:
+        return coulomb_mohr(stress(m, rb), inverse_ratio);
+    case FailureCriterion::AxialCoulombMohr:
+        return axial_coulomb_mohr(m, rb, inverse_ratio);
+    }
+    return 0.0;
+}
 } // namespace
 
 CohesiveBeams::CohesiveBeams(const core::BeamStore& beams, const core::ElementStore& elements,
@@ -206,11 +229,7 @@ void CohesiveBeams::loads_of_one(const ElementState& s, Index k, Load* out,
     l.mi = m.mi + m.torsion * m.n;
     l.mj = m.mj - m.torsion * m.n;
     if constexpr (kCheckStrength) {
-        const Stress st = stress(m, rb_[k]);
-        const double eq = criterion_ == FailureCriterion::VonMises
-                              ? st.von_mises
-                              : coulomb_mohr(st, inverse_ratio_);
-        if (eq > strength_[k]) over->push_back(k);
+        if (equivalent(criterion_, inverse_ratio_, m, rb_[k]) > strength_[k]) over->push_back(k);
     }
 }
 
@@ -302,6 +321,11 @@ void CohesiveBeams::loads_of_four(const ElementState& s, Index k0, Load* out,
                 _mm256_movemask_pd(_mm256_cmp_pd(vm, _mm256_loadu_pd(&strength_[k0]), _CMP_GT_OQ));
             for (int l = 0; l < 4; ++l)
                 if (over_mask & (1 << l)) over->push_back(k0 + l);
+        } else if (criterion_ == FailureCriterion::AxialCoulombMohr) {
+            for (int l = 0; l < 4; ++l)
+                if (equivalent(criterion_, inverse_ratio_, kinematics(hot_[k0 + l], s),
+                               rb_[k0 + l]) > strength_[k0 + l])
+                    over->push_back(k0 + l);
         } else {
             alignas(32) double st[3][4];
             _mm256_store_pd(st[0], sigma);
@@ -464,20 +488,21 @@ void CohesiveBeams::update_stress(const ElementState& s) {
     sigma_vm_.resize(hot_.size());
     sigma_.resize(hot_.size());
     tau_.resize(hot_.size());
-    const bool coulomb = criterion_ == FailureCriterion::CoulombMohr;
-    if (coulomb) sigma_eq_.resize(hot_.size());
+    const bool other = criterion_ != FailureCriterion::VonMises;
+    if (other) sigma_eq_.resize(hot_.size());
 #pragma omp parallel for schedule(static)
     for (Index k = 0; k < nb; ++k) {
         if (broken_[k]) {
             sigma_vm_[k] = sigma_[k] = tau_[k] = 0.0;
-            if (coulomb) sigma_eq_[k] = 0.0;
+            if (other) sigma_eq_[k] = 0.0;
             continue;
         }
-        const Stress st = stress(kinematics(hot_[k], s), rb_[k]);
+        const Kinematics m = kinematics(hot_[k], s);
+        const Stress st = stress(m, rb_[k]);
         sigma_[k] = st.sigma;
         tau_[k] = st.tau;
         sigma_vm_[k] = st.von_mises;
-        if (coulomb) sigma_eq_[k] = coulomb_mohr(st, inverse_ratio_);
+        if (other) sigma_eq_[k] = equivalent(criterion_, inverse_ratio_, m, rb_[k]);
     }
 }
 

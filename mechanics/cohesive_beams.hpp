@@ -20,7 +20,10 @@
 // instead reads both extreme fibres, s = N/A +- |M| r_b / I with the same tau: their
 // principal stresses sigma_1,3 = s/2 +- sqrt(s^2/4 + tau^2) and the equivalent
 // tensile stress sigma_1 - sigma_3 / m, m = sigma_c / sigma_t; the larger of the two
-// fibres' is compared with the beam's (tensile) strength.
+// fibres' is compared with the beam's (tensile) strength. The axial Coulomb-Mohr
+// criterion applies the same envelope to the section as a whole, s = N/A and tau =
+// |V|/A + |M_t| r_b / J, the bending moments left out (as a contact bond's normal
+// and shear strengths do).
 #include "core/beam_store.hpp"
 #include "core/element_store.hpp"
 #include "core/incidence.hpp"
@@ -33,7 +36,7 @@
 namespace abrade::mechanics {
 
 /// What a beam's stress is compared with its strength by (MODEL.md section 2).
-enum class FailureCriterion { VonMises, CoulombMohr };
+enum class FailureCriterion { VonMises, CoulombMohr, AxialCoulombMohr };
 
 struct BeamSection {
     double radius_ratio = 0.445; ///< r_mu: r_b = r_mu (R_i + R_j) / 2

@@ -308,3 +308,32 @@ TEST(BeamClosedForm, FourAtATimeMatchesOneAtATimeBitForBit) {
 TEST(BeamClosedForm, FourAtATimeMatchesOneAtATimeBitForBitCoulombMohr) {
     four_at_a_time_matches_one_at_a_time(FailureCriterion::CoulombMohr);
 }
+TEST(BeamClosedForm, FourAtATimeMatchesOneAtATimeBitForBitAxialCoulombMohr) {
+    four_at_a_time_matches_one_at_a_time(FailureCriterion::AxialCoulombMohr);
+}
+
+// The axial Coulomb-Mohr criterion reads the section as a whole: tension at its
+// strength, compression at m times it, and a beam bent by an end rotation only by
+// its shear force, tau = |V| / A, never by its bending moment.
+TEST(BeamClosedForm, AxialCoulombMohrLeavesBendingOut) {
+    const double m = 10.0, strain = 2e-4, s0 = kE * strain;
+    for (const double sign : {1.0, -1.0}) {
+        Pair p;
+        CohesiveBeams beams(p.store, p.elements, {kRatio, kE, kNu});
+        beams.set_failure_criterion(FailureCriterion::AxialCoulombMohr, m);
+        p.s.x[1] = Vec3((1 + sign * strain) * p.length(), 0, 0);
+        beams.update_stress(p.s);
+        expect_rel(beams.equivalent_stress()[0], sign > 0 ? s0 : s0 / m, 1e-9);
+    }
+    Pair p;
+    CohesiveBeams beams(p.store, p.elements, {kRatio, kE, kNu});
+    beams.set_failure_criterion(FailureCriterion::AxialCoulombMohr, m);
+    p.s.q[1] = Quat(Eigen::AngleAxisd(1e-4, Vec3::UnitZ()));
+    beams.add_forces(p.s);
+    beams.update_stress(p.s);
+    const Vec3 f = beams.load_on_second(0);
+    const double shear = Vec3(0.0, f.y(), f.z()).norm(); // the beam lies along x
+    ASSERT_GT(shear, 0.0);
+    expect_rel(beams.equivalent_stress()[0], shear / p.area() * (1 + 1 / m), 1e-9);
+    EXPECT_LT(beams.equivalent_stress()[0], 0.5 * beams.normal_stress()[0]); // bending left out
+}
