@@ -127,9 +127,13 @@ void add_scene_keys(KeyTable& t) {
         "by least squares over the set: NAME.strain_xx, _yy, _zz), and the axial stress E (L - L0) "
         "/ "
         "L0 of the intact beams joining two of its elements (beam_stress, mean, min, max, "
-        "Pa; tension > 0): columns NAME.quantity_axis_stat in series.csv and results.h5.")
-        .choices = {"beam_stress", "displacement",         "force",   "heat_flow", "strain",
-                    "temperature", "temperature_gradient", "velocity"};
+        "Pa; tension > 0), and its macro stress (stress: the diagonal of the beams' virial "
+        "(1 / V) sum -F_j (x_j - x_i)^T over the beams with an end in the set, those with "
+        "one counted half, V the set's share of the body's volume; Pa, tension > 0): columns "
+        "NAME.quantity_axis_stat in series.csv and results.h5.")
+        .choices = {"beam_stress", "displacement", "force",       "heat_flow",
+                    "strain",      "stress",       "temperature", "temperature_gradient",
+                    "velocity"};
 }
 
 } // namespace abrade::core

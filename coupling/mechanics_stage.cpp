@@ -210,8 +210,10 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
     if (beams && !p.failure) beams->forget_overloads();
     load = full;
     forces(third); // at rest, with friction: what the first step starts from
-    watch->set_stored_at_start(contacts->elastic_energy(s, beams.get()) +
-                               (beams ? beams->strain_energy(s) : 0.0));
+    // The settled beams' energy is the start's, apart from the contacts' (so a later
+    // change of the beams at the start, beams_changed_at_start, replaces it).
+    beam_energy0_ = beams ? beams->strain_energy(s) : 0.0;
+    watch->set_stored_at_start(contacts->elastic_energy(s, beams.get()) + beam_energy0_);
     r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     double mass = 0.0;
     for (const double mi : s.mass)

@@ -77,10 +77,10 @@ SetMeasures::SetMeasures(const core::CaseFile& c, const core::Body& body, bool h
             if (heat ? !has_heat : !has_mechanics)
                 c.fail(k + "quantities", "the scene computes no " + x +
                                              (heat ? " (no conduction)" : " (no mechanics)"));
-            if (x == "beam_stress" && !beams)
+            if ((x == "beam_stress" || x == "stress") && !beams)
                 c.fail(k + "quantities", "the scene has no beams (effect beams)");
         }
-        Measure m{name, body.sets.get(set), q, {}};
+        Measure m{name, body.sets.get(set), q, {}, {}, {}, 0.0};
         if (beams && std::find(q.begin(), q.end(), "beam_stress") != q.end()) {
             std::vector<unsigned char> in(static_cast<size_t>(body.elements.size()), 0);
             for (const Index i : m.set)
@@ -91,6 +91,30 @@ SetMeasures::SetMeasures(const core::CaseFile& c, const core::Body& body, bool h
                     m.beams.push_back(b);
             if (m.beams.empty())
                 c.fail(k + "quantities", "no beam joins two elements of set '" + set + "'");
+        }
+        if (beams && std::find(q.begin(), q.end(), "stress") != q.end()) {
+            // Love-Weber: sigma = (1 / V) sum over beams of (-F_j) (x_j - x_i)^T, a beam
+            // with one end in the set counted half; V the set's share of the body's
+            // volume (each element's in proportion to its own).
+            std::vector<unsigned char> in(static_cast<size_t>(body.elements.size()), 0);
+            for (const Index i : m.set)
+                in[static_cast<size_t>(i)] = 1;
+            for (Index b = 0; b < beams->size(); ++b) {
+                const int ends = in[static_cast<size_t>(beams->first()[b])] +
+                                 in[static_cast<size_t>(beams->second()[b])];
+                if (ends == 0) continue;
+                m.virial_beams.push_back(b);
+                m.virial_share.push_back(0.5 * ends);
+            }
+            double all = 0.0, mine = 0.0;
+            for (Index i = 0; i < body.elements.size(); ++i) {
+                const double r = body.elements.radius[i];
+                all += r * r * r;
+                if (in[static_cast<size_t>(i)]) mine += r * r * r;
+            }
+            m.volume = body.shape.volume() * mine / all;
+            if (m.virial_beams.empty())
+                c.fail(k + "quantities", "no beam has an end in set '" + set + "'");
         }
         measures_.push_back(std::move(m));
     }
@@ -104,6 +128,11 @@ std::vector<core::SeriesColumn> SetMeasures::columns() const {
             if (q == "strain") {
                 for (const char* a : {"xx", "yy", "zz"})
                     out.push_back({base + "_" + a, "-", base + "_" + a});
+                continue;
+            }
+            if (q == "stress") {
+                for (const char* a : {"xx", "yy", "zz"})
+                    out.push_back({base + "_" + a, "Pa", base + "_" + a + "_Pa"});
                 continue;
             }
             if (q == "beam_stress") {
@@ -163,6 +192,19 @@ void SetMeasures::add_row(std::vector<double>& row, const mechanics::ElementStat
                 }
                 if (n == 0) lo = hi = 0.0;
                 row.insert(row.end(), {n > 0 ? sum / static_cast<double>(n) : 0.0, lo, hi});
+                continue;
+            }
+            if (q == "stress") {
+                // The beams' forces of the last force evaluation (tension > 0).
+                Vec3 sigma = Vec3::Zero();
+                for (size_t n = 0; n < m.virial_beams.size(); ++n) {
+                    const Index b = m.virial_beams[n];
+                    if (beams_->broken()[b]) continue;
+                    const Vec3 d = s->x[beams_->second()[b]] - s->x[beams_->first()[b]];
+                    sigma -= m.virial_share[n] * beams_->load_on_second(b).cwiseProduct(d);
+                }
+                sigma /= m.volume;
+                row.insert(row.end(), {sigma.x(), sigma.y(), sigma.z()});
                 continue;
             }
             if (q == "strain") {

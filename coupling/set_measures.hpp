@@ -4,8 +4,9 @@
 // component; force also its sum, the set's resultant) and its temperature (mean,
 // min, max), its temperature gradient along z (least squares over the set, start
 // positions), the heat conducted into it (a held set's exchange, W) and its strain
-// (per axis the least-squares slope of the displacement against the start position), one column
-// each (NAME.quantity_axis_stat), in series.csv and results.h5.
+// (per axis the least-squares slope of the displacement against the start position), the
+// axial stress of its beams and its macro stress (the beams' virial over the set's
+// volume), one column each (NAME.quantity_axis_stat), in series.csv and results.h5.
 #include "core/body.hpp"
 #include "core/case_file.hpp"
 #include "core/series_table.hpp"
@@ -40,6 +41,11 @@ class SetMeasures {
         std::vector<Index> set;
         std::vector<std::string> quantities;
         std::vector<Index> beams; ///< with both ends in the set (beam_stress)
+        /// stress: the beams with an end in the set, each with its share (1 or 1/2),
+        /// and the set's volume
+        std::vector<Index> virial_beams;
+        std::vector<double> virial_share;
+        double volume = 0.0;
     };
     std::vector<Measure> measures_;
     const mechanics::CohesiveBeams* beams_ = nullptr;
