@@ -22,7 +22,9 @@ for seed in 1 2 3; do
         'condition.pull.velocity=[0,0,-0.01]'
     run "compression_cm_60_s$seed" cases/verification/strength_tension.toml "body.seed=$seed" \
         'condition.pull.velocity=[0,0,-0.01]' micro.failure_criterion=coulomb_mohr
-    run "bend_s$seed" cases/verification/strength_bend.toml "body.seed=$seed"
+    # The bend case carries the calibrated strength: back to 1 GPa and its speed.
+    run "bend_s$seed" cases/verification/strength_bend.toml "body.seed=$seed" \
+        micro.failure_stress=1e9 'condition.press.velocity=[0,0,-0.002]'
 done
 # Size: the same element size in a larger cube (the platens' speed keeps the strain rate).
 for size in 80 100; do
