@@ -24,6 +24,10 @@ add_dependencies(verification_physical_scene abrade)
 abrade_test(verification_thermal_expansion verification SOURCES test_thermal_expansion.cpp
             LIBS abrade_core)
 add_dependencies(verification_thermal_expansion abrade)
+if(NOT ABRADE_SANITIZE)
+  abrade_test(verification_heated_face verification SOURCES test_heated_face.cpp LIBS abrade_core)
+  add_dependencies(verification_heated_face abrade)
+endif()
 # Strength tests to failure as cases (tension, and its calibration); minutes under the
 # sanitizers, so that build leaves them out.
 if(NOT ABRADE_SANITIZE)
