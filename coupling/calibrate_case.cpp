@@ -28,6 +28,16 @@ std::string exact(double v) {
     return os.str();
 }
 
+// A --set override of a list of reals: "key=[a,b,...]", exactly.
+std::string list_override(const std::string& key, const std::vector<double>& values) {
+    std::string out = key + "=[";
+    for (size_t k = 0; k < values.size(); ++k) {
+        if (k > 0) out += ',';
+        out += exact(values[k]);
+    }
+    return out + "]";
+}
+
 double section_area(const core::Shape& shape) {
     return shape.kind == core::ShapeKind::Box ? shape.size.x() * shape.size.y()
                                               : kPi * shape.radius * shape.radius;
@@ -208,11 +218,10 @@ nlohmann::json calibrate_strength(const RunOptions& options, const Prepared& pre
         for (const auto& name : c.names("condition")) {
             if (c.string("condition." + name + ".type") != "velocity") continue;
             const std::string key = "condition." + name + ".velocity";
-            std::string v = key + "=[";
-            for (const double x : c.reals(key))
-                v += exact(x * factor) + ",";
-            v.back() = ']';
-            out.push_back(v);
+            std::vector<double> v = c.reals(key);
+            for (double& x : v)
+                x *= factor;
+            out.push_back(list_override(key, v));
         }
         return out;
     };
@@ -306,21 +315,14 @@ nlohmann::json calibrate_strength(const RunOptions& options, const Prepared& pre
         for (const auto& e : effects)
             list += "\"" + e + "\",";
         list.back() = ']';
-        auto table = [&](const std::string& key, const std::vector<double>& v) {
-            std::string t = key + "=[";
-            for (const double x : v)
-                t += exact(x) + ",";
-            t.back() = ']';
-            return t;
-        };
         const double hot_target = values.back(), hot_micro = micro_table.back();
         // Softer hot beams need more displacement to the same stress: half as much
         // time again lets the sample break.
         const auto hot = strengths(hot_micro / micro0,
                                    {list, "thermal.initial_temperature=" + exact(temps.back()),
                                     "run.t_end=" + exact(1.5 * c.real("run.t_end")),
-                                    table("micro.failure_stress_temperatures", temps),
-                                    table("micro.failure_stress_values", micro_table)});
+                                    list_override("micro.failure_stress_temperatures", temps),
+                                    list_override("micro.failure_stress_values", micro_table)});
         note("check at " + exact(temps.back()) + " C", hot_micro, mean(hot), hot_target);
         j["check_temperature_C"] = temps.back();
         j["check_target_Pa"] = hot_target;

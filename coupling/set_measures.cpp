@@ -81,40 +81,35 @@ SetMeasures::SetMeasures(const core::CaseFile& c, const core::Body& body, bool h
                 c.fail(k + "quantities", "the scene has no beams (effect beams)");
         }
         Measure m{name, body.sets.get(set), q, {}, {}, {}, 0.0};
-        if (beams && std::find(q.begin(), q.end(), "beam_stress") != q.end()) {
+        const bool axial = std::find(q.begin(), q.end(), "beam_stress") != q.end();
+        const bool virial = std::find(q.begin(), q.end(), "stress") != q.end();
+        if (beams && (axial || virial)) {
             std::vector<unsigned char> in(static_cast<size_t>(body.elements.size()), 0);
             for (const Index i : m.set)
                 in[static_cast<size_t>(i)] = 1;
-            for (Index b = 0; b < beams->size(); ++b)
-                if (in[static_cast<size_t>(beams->first()[b])] &&
-                    in[static_cast<size_t>(beams->second()[b])])
-                    m.beams.push_back(b);
-            if (m.beams.empty())
-                c.fail(k + "quantities", "no beam joins two elements of set '" + set + "'");
-        }
-        if (beams && std::find(q.begin(), q.end(), "stress") != q.end()) {
-            // Love-Weber: sigma = (1 / V) sum over beams of (-F_j) (x_j - x_i)^T, a beam
-            // with one end in the set counted half; V the set's share of the body's
-            // volume (each element's in proportion to its own).
-            std::vector<unsigned char> in(static_cast<size_t>(body.elements.size()), 0);
-            for (const Index i : m.set)
-                in[static_cast<size_t>(i)] = 1;
+            // beam_stress: the beams inside the set. stress (Love-Weber): sigma = (1 / V)
+            // sum over beams of (-F_j) (x_j - x_i)^T, a beam with one end in the set
+            // counted half; V the set's share of the body's volume (each element's in
+            // proportion to its own, as the heat capacities).
             for (Index b = 0; b < beams->size(); ++b) {
                 const int ends = in[static_cast<size_t>(beams->first()[b])] +
                                  in[static_cast<size_t>(beams->second()[b])];
-                if (ends == 0) continue;
-                m.virial_beams.push_back(b);
-                m.virial_share.push_back(0.5 * ends);
+                if (axial && ends == 2) m.beams.push_back(b);
+                if (virial && ends > 0) {
+                    m.virial_beams.push_back(b);
+                    m.virial_share.push_back(0.5 * ends);
+                }
             }
+            if (axial && m.beams.empty())
+                c.fail(k + "quantities", "no beam joins two elements of set '" + set + "'");
+            if (virial && m.virial_beams.empty())
+                c.fail(k + "quantities", "no beam has an end in set '" + set + "'");
             double all = 0.0, mine = 0.0;
             for (Index i = 0; i < body.elements.size(); ++i) {
-                const double r = body.elements.radius[i];
-                all += r * r * r;
-                if (in[static_cast<size_t>(i)]) mine += r * r * r;
+                all += body.elements.volume(i);
+                if (in[static_cast<size_t>(i)]) mine += body.elements.volume(i);
             }
             m.volume = body.shape.volume() * mine / all;
-            if (m.virial_beams.empty())
-                c.fail(k + "quantities", "no beam has an end in set '" + set + "'");
         }
         measures_.push_back(std::move(m));
     }

@@ -9,6 +9,7 @@
 #include "core/types.hpp"
 #include "mechanics/tensile_calibration.hpp"
 #include "tests/test_util.hpp"
+#include "tests/verification/case_figures.hpp"
 #include "thermal/conduction_calibration.hpp"
 
 #include <gtest/gtest.h>
@@ -33,10 +34,7 @@ TEST(CaseScenes, TensileCaseAsCalibration) {
     const fs::path csv = out / "series.csv";
     const core::CaseFile c = core::CaseFile::load(file);
     const double area = c.reals("body.size")[0] * c.reals("body.size")[1];
-    const double ez = csv_last(csv, "middle.strain_zz");
-    const double e = -csv_last(csv, "top.force_z_sum") / area / ez;
-    const double nu =
-        -0.5 * (csv_last(csv, "middle.strain_xx") + csv_last(csv, "middle.strain_yy")) / ez;
+    const auto [e, nu] = tensile_moduli(csv, area);
 
     const core::Body body = core::pack(core::packing_params(c));
     const mechanics::TensileResult t = mechanics::virtual_tensile_test(

@@ -3,7 +3,7 @@
 // Minutes under the sanitizers, so that build leaves it out.
 #include "core/case_file.hpp"
 #include "tests/test_util.hpp"
-#include "tests/verification/thermal_strain.hpp"
+#include "tests/verification/case_figures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -25,12 +25,8 @@ TEST(ThermalExpansion, SuddenlyHeatedFaceCarriesItsOwnThermalStress) {
     const fs::path pulled = temp_dir("heated_face_tensile");
     auto r = run_abrade("run " + tensile_file.string() + " -q -o " + pulled.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const fs::path p = pulled / "series.csv";
     const auto size = c.reals("body.size");
-    const double ez = csv_last(p, "middle.strain_zz");
-    const double e = -csv_last(p, "top.force_z_sum") / (size[0] * size[1]) / ez;
-    const double nu =
-        -0.5 * (csv_last(p, "middle.strain_xx") + csv_last(p, "middle.strain_yy")) / ez;
+    const auto [e, nu] = tensile_moduli(pulled / "series.csv", size[0] * size[1]);
     auto expected = [&](double t) { return -e * secant_strain(c, t) / (1 - nu); };
 
     const fs::path file = source_dir() / "cases/verification/heated_face.toml";

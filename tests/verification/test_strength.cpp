@@ -4,6 +4,7 @@
 // scatter over packings, the size trend, compression and the three-point bend are a
 // study (scripts/strength_study.sh, docs/validation.md), not tests.
 #include "tests/test_util.hpp"
+#include "tests/verification/case_figures.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -69,10 +70,8 @@ TEST(StrengthTests, TensionIsQuasiStaticBeforeItBreaks) {
     const auto t = run_abrade("run " + (source_dir() / "cases/verification/tensile.toml").string() +
                               " -q -o " + tensile.string());
     ASSERT_EQ(t.exit_code, 0) << t.output;
-    const double e_static = -csv_last(tensile / "series.csv", "top.force_z_sum") / 3.6e-9 /
-                            csv_last(tensile / "series.csv", "middle.strain_zz");
-    const double e = -csv_last(out / "series.csv", "top.force_z_sum") / 3.6e-9 /
-                     csv_last(out / "series.csv", "middle.strain_zz");
+    const double e_static = tensile_moduli(tensile / "series.csv", 3.6e-9).youngs_modulus;
+    const double e = tensile_moduli(out / "series.csv", 3.6e-9).youngs_modulus;
     std::printf("pulled at 0.01 m/s: E %.1f GPa; static tensile case %.1f GPa\n", e / 1e9,
                 e_static / 1e9);
     EXPECT_NEAR(e, e_static, 0.01 * e_static);

@@ -8,7 +8,7 @@
 // its uniform limit. (The transient of a heated face: test_heated_face.cpp.)
 #include "core/case_file.hpp"
 #include "tests/test_util.hpp"
-#include "tests/verification/thermal_strain.hpp"
+#include "tests/verification/case_figures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -50,8 +50,7 @@ TEST(ThermalExpansion, BarHeldAtBothEndsCarriesEAlphaDT) {
     const fs::path pulled = temp_dir("held_bar_tensile");
     auto r = run_abrade("run " + file.string() + " -q -o " + pulled.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const double e = -csv_last(pulled / "series.csv", "top.force_z_sum") / area /
-                     csv_last(pulled / "series.csv", "middle.strain_zz");
+    const double e = tensile_moduli(pulled / "series.csv", area).youngs_modulus;
     // The same body and platens, unstrained, at 520 C.
     const fs::path heated = temp_dir("held_bar_heated");
     r = run_abrade("run " + file.string() + " -q -o " + heated.string() +
@@ -73,11 +72,7 @@ TEST(ThermalExpansion, LayerHeldOnItsSidesCarriesTheBiaxialStress) {
     const fs::path pulled = temp_dir("held_layer_tensile");
     auto r = run_abrade("run " + file.string() + " -q -o " + pulled.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const fs::path p = pulled / "series.csv";
-    const double ez = csv_last(p, "middle.strain_zz");
-    const double e = -csv_last(p, "top.force_z_sum") / (size[0] * size[1]) / ez;
-    const double nu =
-        -0.5 * (csv_last(p, "middle.strain_xx") + csv_last(p, "middle.strain_yy")) / ez;
+    const auto [e, nu] = tensile_moduli(pulled / "series.csv", size[0] * size[1]);
     // The sides held normal to themselves, the bottom in z, the top free, at 520 C:
     // the lateral strain is zero, so sigma_xx = sigma_yy = -E eps_th / (1 - nu).
     const fs::path heated = temp_dir("held_layer_heated");
