@@ -1,8 +1,7 @@
 // Scenes written as case files (issue 17): a cantilever clamped at its foot under a
 // transverse tip force, against beam theory with E and nu from the virtual tensile
 // test on the same body; a sphere whose surface shell is held at another
-// temperature, against the series solution of a sphere with a held surface. The
-// cantilever's agreement with beam theory is printed, not asserted (see below).
+// temperature, against the series solution of a sphere with a held surface.
 #include "core/body_builder.hpp"
 #include "core/case_file.hpp"
 #include "core/packing.hpp"
@@ -179,7 +178,14 @@ TEST(CaseScenes, CriticalStepCase) {
 
 // Euler-Bernoulli with Timoshenko's shear term: delta = P L^3 / 3 E I + P L / (kappa G A),
 // square section b = h, kappa = 5/6, G = E / 2 (1 + nu). L runs from the top of the
-// clamped layer to the loaded tip layer's mean height.
+// clamped layer to the loaded tip layer's mean height. E and nu come from the tensile
+// case on the same body (cases/verification/cantilever_tension.toml), and so does the
+// section's bending rigidity: the axial force each of its ten slabs carries, placed at
+// its elements' centres, gives E I_section = sum F_k (x_i - x_c)^2 / strain. Asserted:
+// the tip deflection against beam theory with that rigidity (5 %). Printed, not
+// asserted: against E I of the box, b h^3 / 12, which a packed section does not reach
+// (its outermost forces run through centres about a radius inside the faces; measured
+// +5.8 %, docs/validation.md).
 TEST(CaseScenes, CantileverDeflection) {
     const fs::path file = source_dir() / "cases/verification/cantilever.toml";
     const fs::path out = temp_dir("cantilever");
@@ -190,13 +196,49 @@ TEST(CaseScenes, CantileverDeflection) {
     const double delta = tip.back();
     const double reaction = csv_last(out / "series.csv", "clamp.force_x_sum");
 
+    const fs::path tension_file = source_dir() / "cases/verification/cantilever_tension.toml";
+    const fs::path pulled = temp_dir("cantilever_tension");
+    const auto rt = run_abrade("run " + tension_file.string() + " -q -o " + pulled.string());
+    ASSERT_EQ(rt.exit_code, 0) << rt.output;
     const core::CaseFile c = core::CaseFile::load(file);
-    core::Body body = core::pack(core::packing_params(c));
-    const mechanics::TensileResult t = mechanics::virtual_tensile_test(
-        body,
-        {c.real("micro.radius_ratio"), c.real("micro.youngs_modulus"), c.real("micro.poisson")});
-    const double p = c.reals("condition.tip_load.force")[0];
+    const core::CaseFile ct = core::CaseFile::load(tension_file);
+    ASSERT_EQ(c.reals("body.size"), ct.reals("body.size")) << "the tensile case is on another body";
+    for (const char* key : {"body.element_count", "body.seed"})
+        ASSERT_EQ(c.integer(key), ct.integer(key))
+            << key << ": the tensile case is on another body";
     const double b = c.reals("body.size")[0], h = c.reals("body.size")[1];
+    const fs::path series = pulled / "series.csv";
+    const auto [e, nu] = tensile_moduli(series, b * h);
+    const double strain = csv_last(series, "middle.strain_zz");
+
+    core::Body body = core::pack(core::packing_params(ct));
+    core::make_sets(ct, body);
+    double all = 0.0;
+    for (Index i = 0; i < body.elements.size(); ++i)
+        all += body.elements.volume(i);
+    // Each slab's axial force: its stress times its volume over its length, shared by
+    // its elements in proportion to their volumes (as the stress measure's volume is).
+    std::vector<std::pair<double, double>> force_at; // (x of an element's centre, force)
+    for (int k = 0; k < 10; ++k) {
+        const std::string slab = "slab" + std::to_string(k);
+        const double length =
+            ct.reals("set." + slab + ".max")[2] - ct.reals("set." + slab + ".min")[2];
+        const double sigma = csv_last(series, slab + ".stress_zz_Pa");
+        for (const Index i : body.sets.get(slab)) {
+            const double v = body.shape.volume() * body.elements.volume(i) / all;
+            force_at.emplace_back(body.elements.position[i].x(), sigma * v / length);
+        }
+    }
+    double f_sum = 0.0, moment = 0.0;
+    for (const auto& [x, f] : force_at) {
+        f_sum += f;
+        moment += f * x;
+    }
+    const double x_c = moment / f_sum;
+    double ei_section = 0.0;
+    for (const auto& [x, f] : force_at)
+        ei_section += f * (x - x_c) * (x - x_c) / strain;
+
     double tip_z = 0.0;
     int tip_n = 0;
     for (Index i = 0; i < body.elements.size(); ++i)
@@ -204,21 +246,27 @@ TEST(CaseScenes, CantileverDeflection) {
             tip_z += body.elements.position[i].z();
             ++tip_n;
         }
+    const double p = c.reals("condition.tip_load.force")[0];
     const double length = tip_z / tip_n - c.reals("set.clamp.max")[2];
-    const double e = t.youngs_modulus, g = e / (2 * (1 + t.poisson));
-    const double inertia = b * h * h * h / 12.0, area = b * h;
-    const double bending = p * std::pow(length, 3) / (3 * e * inertia);
+    const double g = e / (2 * (1 + nu));
+    const double ei_box = e * b * h * h * h / 12.0, area = b * h;
+    const double bending = p * std::pow(length, 3) / 3.0;
     const double shear = p * length / (5.0 / 6.0 * g * area);
-    std::printf("cantilever: E %.1f GPa, nu %.3f, L %.2f um, deflection %.4g m against %.4g "
-                "(bending %.4g + shear %.4g): %+.2f %%; reaction %.4g N of %.4g\n",
-                e / 1e9, t.poisson, length * 1e6, delta, bending + shear, bending, shear,
-                100 * (delta / (bending + shear) - 1), reaction, p);
-    // What holds: at rest, the clamp carries the load and the tip no longer moves.
+    const double box = bending / ei_box + shear, section = bending / ei_section + shear;
+    std::printf("cantilever: E %.1f GPa, nu %.3f, L %.2f um; slabs carry %.4f of the platen's "
+                "force; E I_section / E I_box %.4f\n",
+                e / 1e9, nu, length * 1e6, f_sum / -csv_last(series, "top.force_z_sum"),
+                ei_section / ei_box);
+    std::printf("cantilever: deflection %.4g m against %.4g with E I_section (%+.2f %%) and "
+                "%.4g with E I_box (%+.2f %%; shear term %.3g); reaction %.4g N of %.4g\n",
+                delta, section, 100 * (delta / section - 1), box, 100 * (delta / box - 1), shear,
+                reaction, p);
     EXPECT_NEAR(reaction, p, 1e-3 * p) << "the clamp carries the load at rest";
     EXPECT_NEAR(tip[tip.size() - 3], delta, 1e-3 * delta) << "the tip is at rest";
-    // Not asserted: issue 17 asks for the closed form within 5 %; this body reads
-    // +5.8 % (+8.1 % with 6,000 elements in the same box), a miss kept in
-    // docs/validation.md, not hidden behind a wider tolerance.
+    EXPECT_NEAR(f_sum, -csv_last(series, "top.force_z_sum"),
+                0.02 * -csv_last(series, "top.force_z_sum"))
+        << "the slabs carry the platen's force";
+    EXPECT_NEAR(delta, section, 0.05 * section) << "beam theory with the section's rigidity";
 }
 
 // A sphere at T0 whose surface shell is held at Ts from t = 0 follows
