@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace abrade::core {
 
@@ -33,5 +34,17 @@ struct Body {
     PackingReport report;
     std::uint64_t fingerprint = 0; ///< hash of the generation parameters, for body files
 };
+
+/// Each element's share of the shape's volume, in proportion to its own volume (the
+/// pores shared out as the heat capacities share them): what a virial stress divides by.
+inline std::vector<double> volume_shares(const Body& b) {
+    double all = 0.0;
+    for (Index i = 0; i < b.elements.size(); ++i)
+        all += b.elements.volume(i);
+    std::vector<double> v(static_cast<size_t>(b.elements.size()));
+    for (Index i = 0; i < b.elements.size(); ++i)
+        v[static_cast<size_t>(i)] = b.shape.volume() * b.elements.volume(i) / all;
+    return v;
+}
 
 } // namespace abrade::core

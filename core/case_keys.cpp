@@ -159,6 +159,10 @@ std::vector<KeySpec> make_keys() {
     positive(add("micro.youngs_modulus_hot", T::Real, "Pa", "3575e9",
                  "two_zone: E_mu of the bottom zone (650 C)."));
     positive(add("micro.failure_stress", T::Real, "Pa", "1e9", "sigma_f_mu."));
+    add("micro.failure_set", T::String, "-", "\"\"",
+        "failure: the set whose beams may break (both ends in it); empty: every beam. The "
+        "others keep an infinite strength at any temperature (e.g. the layers next to a "
+        "loaded cut, which stand for the rest of the grain).");
     positive(add("micro.failure_constant", T::Real, "-", "1.0",
                  "C: beams break when sigma_vm > C sigma_f_mu (WFA 1, SG 2.2)."));
     add("micro.failure_criterion", T::String, "-", "\"von_mises\"",
@@ -167,11 +171,13 @@ std::vector<KeySpec> make_keys() {
         "coulomb_mohr (brittle: at both extreme fibres, sigma_1 - sigma_3 / m against the "
         "strength, which is then the tensile one; m = micro.compressive_ratio) or "
         "axial_coulomb_mohr (the same on the section as a whole: s = N / A, tau = |V| / A + "
-        "|M_t| r_b / J, bending left out).")
-        .choices = {"axial_coulomb_mohr", "coulomb_mohr", "von_mises"};
+        "|M_t| r_b / J, bending left out) or element_stress (the same envelope on the "
+        "principal stresses of the continuum at the beam: the mean of its two elements' "
+        "virial stresses, (1 / V_e) sum 1/2 sym(-F (x) d) over each one's beams).")
+        .choices = {"axial_coulomb_mohr", "coulomb_mohr", "element_stress", "von_mises"};
     range(add("micro.compressive_ratio", T::Real, "-", "10.0",
-              "coulomb_mohr: m, the beams' compressive over tensile strength (alumina about "
-              "10)."),
+              "coulomb_mohr, axial_coulomb_mohr, element_stress: m, the compressive over "
+              "tensile strength (alumina about 10)."),
           1.0, kBig);
     add("micro.failure_stress_temperatures", T::RealList, "degC", "[20.0, 650.0]",
         "temperature_strength: temperatures of the sigma_f table (increasing).");

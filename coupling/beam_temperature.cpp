@@ -20,7 +20,9 @@ void BeamTemperature::set_stiffness_table(const core::CaseFile& c) {
     t_room_ = t.front();
 }
 
-void BeamTemperature::set_strength_table(const core::CaseFile& c) {
+void BeamTemperature::set_strength_table(const core::CaseFile& c,
+                                         std::vector<unsigned char> breakable) {
+    breakable_ = std::move(breakable);
     sigma_.emplace(kelvin(c.reals("micro.failure_stress_temperatures")),
                    c.reals("micro.failure_stress_values"));
     constant_ = c.real("micro.failure_constant");
@@ -42,7 +44,7 @@ void BeamTemperature::apply(mechanics::CohesiveBeams& beams,
             beams.set_rest_length(k, rest_[k] *
                                          (1.0 + 0.5 * (thermal_strain(ti) + thermal_strain(tj))));
         if (e_macro_) beams.set_youngs_modulus(k, e_room_ * (*e_macro_)(tk) / (*e_macro_)(t_room_));
-        if (sigma_) {
+        if (sigma_ && (breakable_.empty() || breakable_[static_cast<size_t>(k)])) {
             const double sf = (*sigma_)(tk);
             beams.set_strength(k, std::isfinite(sf) ? constant_ * sf : kInf);
         }

@@ -18,7 +18,9 @@ namespace abrade::coupling {
 class BeamTemperature {
   public:
     void set_stiffness_table(const core::CaseFile& c);
-    void set_strength_table(const core::CaseFile& c);
+    /// `breakable`: empty, every beam; else only those flagged take the table (the
+    /// others stay unbreakable).
+    void set_strength_table(const core::CaseFile& c, std::vector<unsigned char> breakable);
     /// rest: the beams' packed rest lengths, the lengths at material.expansion_reference.
     void set_expansion_table(const core::CaseFile& c, std::vector<double> rest);
     bool active() const { return e_macro_ || sigma_ || alpha_; }
@@ -30,6 +32,7 @@ class BeamTemperature {
   private:
     std::optional<thermal::PropertyTable> e_macro_, sigma_, alpha_;
     double e_room_ = 0.0, t_room_ = 0.0, constant_ = 1.0, t_ref_ = 0.0;
+    std::vector<unsigned char> breakable_;
     std::vector<double> rest_; ///< m, packed rest length per beam
 };
 

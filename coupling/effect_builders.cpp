@@ -36,10 +36,25 @@ void build_failure(Scene& s) {
     CohesiveBeams& b = *s.mech->beams;
     const double strength = s.c.real("micro.failure_constant") * s.c.real("micro.failure_stress");
     const std::string criterion = s.c.string("micro.failure_criterion");
-    if (criterion != "von_mises")
+    const double m = s.c.real("micro.compressive_ratio");
+    if (criterion == "element_stress")
+        b.set_element_stress_criterion(m, core::volume_shares(s.body));
+    else if (criterion != "von_mises")
         b.set_failure_criterion(criterion == "coulomb_mohr" ? FailureCriterion::CoulombMohr
                                                             : FailureCriterion::AxialCoulombMohr,
-                                s.c.real("micro.compressive_ratio"));
+                                m);
+    const std::string set = s.c.string("micro.failure_set");
+    if (!set.empty()) { // only beams with both ends in it, and in the two-zone's zone
+        if (!s.body.sets.has(set))
+            s.c.fail("micro.failure_set", "this body has no set '" + set + "'");
+        std::vector<unsigned char> in(static_cast<size_t>(s.body.elements.size()), 0);
+        for (const Index i : s.body.sets.get(set))
+            in[static_cast<size_t>(i)] = 1;
+        if (s.breakable_beams.empty()) s.breakable_beams.assign(static_cast<size_t>(b.size()), 1);
+        for (Index k = 0; k < b.size(); ++k)
+            if (!in[static_cast<size_t>(b.first()[k])] || !in[static_cast<size_t>(b.second()[k])])
+                s.breakable_beams[static_cast<size_t>(k)] = 0;
+    }
     for (Index k = 0; k < b.size(); ++k)
         if (s.breakable_beams.empty() || s.breakable_beams[k]) b.set_strength(k, strength);
     s.failure = true;
@@ -130,7 +145,7 @@ void build_temperature_stiffness(Scene& s) {
     s.beam_temperature.set_stiffness_table(s.c);
 }
 void build_temperature_strength(Scene& s) {
-    s.beam_temperature.set_strength_table(s.c);
+    s.beam_temperature.set_strength_table(s.c, s.breakable_beams);
 }
 void build_thermal_expansion(Scene& s) {
     const mechanics::CohesiveBeams& b = *s.mech->beams;

@@ -79,13 +79,14 @@ std::vector<Effect> make_registry() {
          build_two_zone,
          check_two_zone});
     add({"failure",
-         "beams break when sigma_vm > C sigma_f_mu (or by Coulomb-Mohr: "
-         "micro.failure_criterion); elements left without beams become third body",
+         "beams break when sigma_vm > C sigma_f_mu (or by Coulomb-Mohr on the beam or on "
+         "the elements' stress: micro.failure_criterion), those of micro.failure_set if "
+         "given; elements left without beams become third body",
          "mechanics",
          {{"beams", "only beams break"}},
          {},
          {"micro.failure_stress", "micro.failure_constant", "micro.failure_criterion",
-          "micro.compressive_ratio"},
+          "micro.compressive_ratio", "micro.failure_set"},
          "third-body flags, intact beams per element, the wear measures",
          true,
          build_failure});

@@ -2,6 +2,7 @@
 
 #include "mechanics/beam_kernel_avx2.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <omp.h>
 
 #include <algorithm>
@@ -87,6 +88,26 @@ inline double axial_coulomb_mohr(const Kinematics& k, double rb, double inverse_
     const double r = std::sqrt(0.25 * s * s + tau * tau);
     return 0.5 * s + r - inverse_ratio * (0.5 * s - r);
 }
+/// Coulomb-Mohr's sigma_1 - sigma_3 / m of a stress tensor (xx, yy, zz, yz, xz, xy).
+inline double coulomb_mohr_of(const std::array<double, 6>& t, double inverse_ratio) {
+    Eigen::Matrix3d m;
+    m << t[0], t[5], t[4], t[5], t[1], t[3], t[4], t[3], t[2];
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(m, Eigen::EigenvaluesOnly);
+    const Vec3 p = eig.eigenvalues(); // increasing: sigma_3, sigma_2, sigma_1
+    return p[2] - inverse_ratio * p[0];
+}
+
+/// An upper bound of the same, without the eigenvalues: Gershgorin's discs hold
+/// sigma_1 <= max(a_ii + sum |a_ij|) and sigma_3 >= min(a_ii - sum |a_ij|).
+inline double coulomb_mohr_bound(const std::array<double, 6>& t, double inverse_ratio) {
+    const double rx = std::abs(t[5]) + std::abs(t[4]), ry = std::abs(t[5]) + std::abs(t[3]),
+                 rz = std::abs(t[4]) + std::abs(t[3]);
+    const double hi = std::max({t[0] + rx, t[1] + ry, t[2] + rz});
+    const double lo = std::min({t[0] - rx, t[1] - ry, t[2] - rz});
+    return hi - inverse_ratio * lo;
+}
+
 /// The stress a beam's strength is compared with, by the criterion.
 inline double equivalent(FailureCriterion c, double inverse_ratio, const Kinematics& m, double rb) {
     switch (c) {
@@ -96,6 +117,8 @@ inline double equivalent(FailureCriterion c, double inverse_ratio, const Kinemat
         return coulomb_mohr(stress(m, rb), inverse_ratio);
     case FailureCriterion::AxialCoulombMohr:
         return axial_coulomb_mohr(m, rb, inverse_ratio);
+    case FailureCriterion::ElementStress: // from the elements' stresses, not the beam's
+        break;
     }
     return 0.0;
 }
@@ -210,8 +233,93 @@ void CohesiveBeams::set_youngs_modulus(Index k, double e) {
 void CohesiveBeams::set_failure_criterion(FailureCriterion c, double compressive_ratio) {
     if (!(compressive_ratio >= 1.0))
         throw std::invalid_argument("the compressive strength ratio must be at least 1");
+    if (c == FailureCriterion::ElementStress && element_volume_.empty())
+        throw std::invalid_argument("the element-stress criterion needs the elements' volumes");
     criterion_ = c;
     inverse_ratio_ = 1.0 / compressive_ratio;
+}
+
+void CohesiveBeams::set_element_stress_criterion(double compressive_ratio,
+                                                 std::vector<double> volumes) {
+    if (volumes.size() + 1 != inc_.offset.size())
+        throw std::invalid_argument("one volume per element, please");
+    for (const double v : volumes)
+        if (!(v > 0.0)) throw std::invalid_argument("element volumes must be positive");
+    element_volume_ = std::move(volumes);
+    element_stress_.assign(element_volume_.size(), Sym3{});
+    element_eq_.assign(element_volume_.size(), 0.0);
+    neighbourhood_stress_.assign(element_volume_.size(), Sym3{});
+    set_failure_criterion(FailureCriterion::ElementStress, compressive_ratio);
+}
+
+void CohesiveBeams::element_stresses(const ElementState& s) {
+    const auto n = static_cast<Index>(element_volume_.size());
+#pragma omp parallel for schedule(static)
+    for (Index e = 0; e < n; ++e) {
+        Sym3 t{};
+        // Each element sums its own beams in increasing index: thread-count independent.
+        for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
+            const Index k = inc_.beam[p];
+            const Vec3 d = s.x[j_[k]] - s.x[i_[k]];
+            const Vec3 f = -load_[k].fj; // tension: the beam pulls j back, -F_j along d
+            t[0] += f.x() * d.x();
+            t[1] += f.y() * d.y();
+            t[2] += f.z() * d.z();
+            t[3] += 0.5 * (f.y() * d.z() + f.z() * d.y());
+            t[4] += 0.5 * (f.x() * d.z() + f.z() * d.x());
+            t[5] += 0.5 * (f.x() * d.y() + f.y() * d.x());
+        }
+        const double w = 0.5 / element_volume_[e]; // each beam counts half at each end
+        for (double& c : t)
+            c *= w;
+        element_stress_[e] = t;
+    }
+    // The stress of its neighbourhood: its own and its bonded neighbours' virials,
+    // weighted by volume (one element's virial swings with the force chains through
+    // it; measured: docs/validation.md).
+    std::vector<Sym3>& sm = neighbourhood_stress_;
+#pragma omp parallel for schedule(static)
+    for (Index e = 0; e < n; ++e) {
+        Sym3 t{};
+        double v = element_volume_[e];
+        for (size_t c = 0; c < 6; ++c)
+            t[c] = v * element_stress_[e][c];
+        for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
+            const Index k = inc_.beam[p];
+            if (broken_[k]) continue;
+            const Index o = i_[k] == e ? j_[k] : i_[k];
+            for (size_t c = 0; c < 6; ++c)
+                t[c] += element_volume_[o] * element_stress_[o][c];
+            v += element_volume_[o];
+        }
+        for (double& c : t)
+            c /= v;
+        sm[e] = t;
+        element_eq_[e] = coulomb_mohr_bound(t, inverse_ratio_);
+    }
+}
+
+double CohesiveBeams::element_equivalent(Index k) const {
+    const Sym3& a = neighbourhood_stress_[i_[k]];
+    const Sym3& b = neighbourhood_stress_[j_[k]];
+    Sym3 m;
+    for (size_t c = 0; c < 6; ++c)
+        m[c] = 0.5 * (a[c] + b[c]);
+    return coulomb_mohr_of(m, inverse_ratio_);
+}
+
+void CohesiveBeams::find_element_overloads(const ElementState& s) {
+    element_stresses(s);
+    for (auto& over : over_)
+        over.clear();
+    std::vector<Index>& over = over_.front();
+    // The envelope is convex in the stress, so a beam's (at the mean of its ends'
+    // stresses) is at most the larger of its ends', and each end's at most its bound:
+    // only the beams whose ends' bounds pass their strength need their own.
+    for (Index k = 0; k < size(); ++k)
+        if (!broken_[k] && std::max(element_eq_[i_[k]], element_eq_[j_[k]]) > strength_[k] &&
+            element_equivalent(k) > strength_[k])
+            over.push_back(k);
 }
 
 void CohesiveBeams::set_strength(Index k, double s) {
@@ -429,10 +537,14 @@ void CohesiveBeams::set_thread_shares(const std::vector<double>& shares) {
 }
 
 void CohesiveBeams::add_forces(ElementState& s) {
-    if (breakable_ > 0)
-        forces<true>(s);
-    else
+    if (breakable_ > 0 && criterion_ == FailureCriterion::ElementStress) {
         forces<false>(s);
+        find_element_overloads(s);
+    } else if (breakable_ > 0) {
+        forces<true>(s);
+    } else {
+        forces<false>(s);
+    }
 }
 
 std::vector<Index> CohesiveBeams::break_beams_of(const std::vector<unsigned char>& ends,
@@ -491,7 +603,9 @@ void CohesiveBeams::update_stress(const ElementState& s) {
     sigma_.resize(hot_.size());
     tau_.resize(hot_.size());
     const bool other = criterion_ != FailureCriterion::VonMises;
+    const bool by_elements = criterion_ == FailureCriterion::ElementStress;
     if (other) sigma_eq_.resize(hot_.size());
+    if (by_elements) element_stresses(s); // from the last add_forces' loads
 #pragma omp parallel for schedule(static)
     for (Index k = 0; k < nb; ++k) {
         if (broken_[k]) {
@@ -504,7 +618,10 @@ void CohesiveBeams::update_stress(const ElementState& s) {
         sigma_[k] = st.sigma;
         tau_[k] = st.tau;
         sigma_vm_[k] = st.von_mises;
-        if (other) sigma_eq_[k] = equivalent(criterion_, inverse_ratio_, m, rb_[k]);
+        if (by_elements)
+            sigma_eq_[k] = element_equivalent(k);
+        else if (other)
+            sigma_eq_[k] = equivalent(criterion_, inverse_ratio_, m, rb_[k]);
     }
 }
 
@@ -556,7 +673,9 @@ std::size_t CohesiveBeams::memory_bytes() const {
                     capacity_bytes(inc_.beam) + capacity_bytes(schedule_.slot_chunk) +
                     capacity_bytes(schedule_.chunk_element) + capacity_bytes(schedule_.chunk_beam) +
                     capacity_bytes(schedule_.compute) + capacity_bytes(schedule_.slot_halo) +
-                    capacity_bytes(schedule_.halo) + capacity_bytes(schedule_.gather);
+                    capacity_bytes(schedule_.halo) + capacity_bytes(schedule_.gather) +
+                    capacity_bytes(element_volume_) + capacity_bytes(element_stress_) +
+                    capacity_bytes(element_eq_) + capacity_bytes(neighbourhood_stress_);
     for (const auto& over : over_)
         n += capacity_bytes(over);
     return n;

@@ -24,6 +24,18 @@
 // criterion applies the same envelope to the section as a whole, s = N/A and tau =
 // |V|/A + |M_t| r_b / J, the bending moments left out (as a contact bond's normal
 // and shear strengths do).
+// The element-stress criterion reads the continuum's stress rather than the beam's:
+// each element's stress is the virial of its beams, sigma_e = (1 / V_e) sum over its
+// beams of 1/2 sym(-F_j (x) d) (V_e its share of the body's volume), averaged by volume
+// over the element and its bonded neighbours (one element's virial swings with the
+// force chains through it); a beam's is the mean of its two ends' averages, and the
+// Coulomb-Mohr envelope sigma_1 - sigma_3 / m of its principal stresses is compared
+// with its strength (after Andre et al. 2013, who break cohesive beams by an
+// element's equivalent stress, and Celigueta et al. 2020, whose contacts read the
+// stress tensors of the neighbouring particles). A lattice's beams stretch laterally
+// under compression, so a criterion on the beam alone cannot reach a brittle solid's
+// compressive strength (measured: docs/validation.md); the element's stress tensor
+// sees the compression.
 #include "core/beam_store.hpp"
 #include "core/element_store.hpp"
 #include "core/incidence.hpp"
@@ -31,12 +43,16 @@
 #include "core/thread_shares.hpp"
 #include "mechanics/element_state.hpp"
 
+#include <array>
 #include <vector>
 
 namespace abrade::mechanics {
 
+/// A symmetric 3 x 3 tensor: xx, yy, zz, yz, xz, xy.
+using Sym3 = std::array<double, 6>;
+
 /// What a beam's stress is compared with its strength by (MODEL.md section 2).
-enum class FailureCriterion { VonMises, CoulombMohr, AxialCoulombMohr };
+enum class FailureCriterion { VonMises, CoulombMohr, AxialCoulombMohr, ElementStress };
 
 struct BeamSection {
     double radius_ratio = 0.445; ///< r_mu: r_b = r_mu (R_i + R_j) / 2
@@ -86,6 +102,14 @@ class CohesiveBeams final : public core::StateOwner {
     /// How stress meets strength: von Mises (the paper), or Coulomb-Mohr with the
     /// compressive strength `compressive_ratio` times the tensile one (the strength).
     void set_failure_criterion(FailureCriterion c, double compressive_ratio);
+    /// The element-stress criterion (header), with each element's share of the body's
+    /// volume (the virial's V_e); the only criterion that allocates per element.
+    void set_element_stress_criterion(double compressive_ratio, std::vector<double> volumes);
+    /// Each element's stress tensor (xx, yy, zz, yz, xz, xy; Pa, tension > 0) of the
+    /// last add_forces or update_stress, for the element-stress criterion: its own
+    /// virial, and the volume mean over it and its bonded neighbours (what it reads).
+    const std::vector<Sym3>& element_stress() const { return element_stress_; }
+    const std::vector<Sym3>& neighbourhood_stress() const { return neighbourhood_stress_; }
     /// The stress a beam's strength is compared with, of the last update_stress.
     const std::vector<double>& equivalent_stress() const {
         return criterion_ == FailureCriterion::VonMises ? sigma_vm_ : sigma_eq_;
@@ -199,6 +223,16 @@ class CohesiveBeams final : public core::StateOwner {
     Index breakable_ = 0; ///< beams with a finite strength
     bool one_at_a_time_ = false;
     std::vector<std::vector<Index>> over_; ///< per slot: beams over strength
+    /// The element-stress criterion: each element's stress from the current loads, then
+    /// every intact breakable beam's equivalent stress against its strength into over_.
+    void element_stresses(const ElementState& s);
+    double element_equivalent(Index k) const;
+    void find_element_overloads(const ElementState& s);
+    std::vector<double> element_volume_; ///< only for the element-stress criterion
+    std::vector<Sym3> element_stress_;
+    std::vector<Sym3> neighbourhood_stress_; ///< volume mean over an element and its bonded
+                                             ///< neighbours: what the criterion reads
+    std::vector<double> element_eq_;         ///< sigma_1 - sigma_3 / m of that
     core::Incidence inc_;
     Schedule schedule_;
     core::ThreadShares shares_;   ///< each slot's share of the beam ends

@@ -1,7 +1,7 @@
 #!/bin/bash
 # Strength of the virtual tests per micro failure stress: scatter over packings and
 # trend with size (docs/validation.md, "Strength from virtual tests").
-# usage: scripts/strength_study.sh [BUILD_DIR] [OUT_DIR]   (about 15 minutes on one core)
+# usage: scripts/strength_study.sh [BUILD_DIR] [OUT_DIR]   (about 35 minutes on one core)
 set -euo pipefail
 build=${1:-build}
 out=${2:-/tmp/abrade-strength-study}
@@ -25,6 +25,15 @@ for seed in 1 2 3; do
     # The bend case carries the calibrated strength: back to 1 GPa and its speed.
     run "bend_s$seed" cases/verification/strength_bend.toml "body.seed=$seed" \
         micro.failure_stress=1e9 'condition.press.velocity=[0,0,-0.002]'
+    # The element-stress criterion (m 20) at 0.1 GPa: it breaks near its micro strength,
+    # so compression and bend move faster to break in the same time.
+    es=(micro.failure_criterion=element_stress micro.compressive_ratio=20 micro.failure_stress=1e8)
+    run "tension_es_60_s$seed" cases/verification/strength_tension.toml "body.seed=$seed" \
+        "${es[@]}" run.t_end=6e-6
+    run "compression_es_60_s$seed" cases/verification/strength_tension.toml "body.seed=$seed" \
+        "${es[@]}" 'condition.pull.velocity=[0,0,-0.04]' run.t_end=14e-6
+    run "bend_es_s$seed" cases/verification/strength_bend.toml "body.seed=$seed" "${es[@]}" \
+        'condition.press.velocity=[0,0,-0.006]' run.t_end=20e-6
 done
 # Size: the same element size in a larger cube (the platens' speed keeps the strain rate).
 for size in 80 100; do
@@ -48,7 +57,10 @@ rows = [("direct tension, 60 um cube", "tension_60", "top.force_z_sum", 1 / 3.6e
         ("direct tension, 100 um cube", "tension_100", "top.force_z_sum", 1 / 1e-8),
         ("compression, von Mises, 60 um", "compression_60", "top.force_z_sum", 1 / 3.6e-9),
         ("compression, Coulomb-Mohr m 10, 60 um", "compression_cm_60", "top.force_z_sum", 1 / 3.6e-9),
-        ("three-point bend, 180 x 40 x 40 um", "bend", "load.force_z_sum", 3.516e9)]
+        ("three-point bend, 180 x 40 x 40 um", "bend", "load.force_z_sum", 3.516e9),
+        ("element stress m 20: direct tension, 60 um", "tension_es_60", "top.force_z_sum", 1 / 3.6e-9),
+        ("element stress m 20: compression, 60 um", "compression_es_60", "top.force_z_sum", 1 / 3.6e-9),
+        ("element stress m 20: three-point bend", "bend_es", "load.force_z_sum", 3.516e9)]
 print("| test | elements | seed 1 | seed 2 | seed 3 | mean | scatter | per sigma_f_mu |")
 print("|---|---|---|---|---|---|---|---|")
 for label, stem, col, k in rows:
@@ -56,5 +68,5 @@ for label, stem, col, k in rows:
     x = [a for a, _ in v]
     m = statistics.mean(x)
     print(f"| {label} | {v[0][1]} | " + " | ".join(f"{a / 1e6:.1f}" for a in x) +
-          f" | {m / 1e6:.1f} MPa | {statistics.stdev(x) / m * 100:.1f} % | {m / 1e9:.4f} |")
+          f" | {m / 1e6:.1f} MPa | {statistics.stdev(x) / m * 100:.1f} % | {m / (0.1e9 if 'es' in stem else 1e9):.4f} |")
 PY

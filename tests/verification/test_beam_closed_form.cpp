@@ -215,6 +215,46 @@ TEST(BeamClosedForm, CoulombMohrTellsTensionFromCompression) {
                  std::invalid_argument);
 }
 
+// The element-stress criterion on one beam between two elements of volume V: each
+// element's virial is N L n n^T / 2 V (N the axial force), so is their neighbourhood's
+// and the beam's; in tension it breaks at sigma_1 = N L / 2 V = its strength, in
+// compression only at m times that. The virial of every element, times its volume,
+// sums to the beams' total virial.
+TEST(BeamClosedForm, ElementStressTellsTensionFromCompression) {
+    const double m = 8.0, strain = 2e-4, volume = 3e-17;
+    for (const double sign : {1.0, -1.0}) {
+        Pair p;
+        CohesiveBeams beams(p.store, p.elements, {kRatio, kE, kNu});
+        EXPECT_THROW(beams.set_failure_criterion(FailureCriterion::ElementStress, m),
+                     std::invalid_argument)
+            << "needs the volumes";
+        EXPECT_THROW(beams.set_element_stress_criterion(m, {volume}), std::invalid_argument);
+        beams.set_element_stress_criterion(m, {volume, volume});
+        p.s.x[1] = Vec3((1 + sign * strain) * p.length(), 0, 0);
+        const double n = kE * p.area() * strain; // |N|
+        const double sigma = n * (1 + sign * strain) * p.length() / (2 * volume);
+        auto breaks = [&](double strength) {
+            beams.set_strength(0, strength);
+            for (auto& f : p.s.f)
+                f.setZero();
+            for (auto& t : p.s.torque)
+                t.setZero();
+            beams.add_forces(p.s);
+            return !beams.apply_failure(1e-6).empty();
+        };
+        const double expected = sign > 0 ? sigma : sigma / m;
+        EXPECT_FALSE(breaks(expected * (1 + 1e-9))) << "sign " << sign;
+        beams.update_stress(p.s);
+        expect_rel(beams.equivalent_stress()[0], expected, 1e-9);
+        for (const auto& t : beams.element_stress()) {
+            expect_rel(t[0], sign * sigma, 1e-12);
+            for (size_t c = 1; c < 6; ++c)
+                EXPECT_NEAR(t[c], 0.0, 1e-9 * sigma) << "component " << c;
+        }
+        EXPECT_TRUE(breaks(expected * (1 - 1e-9))) << "sign " << sign;
+    }
+}
+
 TEST(BeamClosedForm, ObjectiveUnderLargeRigidRotation) {
     Pair p;
     const Vec3 u(1e-10, 2e-10, -1e-10), theta(1e-5, -2e-5, 3e-5);

@@ -2,7 +2,8 @@
 // (cases/verification/strength_tension.toml) pulled until it breaks, and `abrade
 // calibrate` finding the micro failure stress that gives a macro strength. The
 // scatter over packings, the size trend, compression and the three-point bend are a
-// study (scripts/strength_study.sh, docs/validation.md), not tests.
+// study (scripts/strength_study.sh, docs/validation.md), not tests; one ratio of the
+// element-stress criterion is.
 #include "tests/test_util.hpp"
 #include "tests/verification/case_figures.hpp"
 
@@ -100,4 +101,32 @@ TEST(StrengthTests, BendCalibratedOnAluminaHoldsItsTableColdAndHot) {
     EXPECT_NEAR(cold / 3, 380e6, 0.05 * 380e6);
     EXPECT_EQ(j["check_temperature_C"].get<double>(), 1200.0);
     EXPECT_NEAR(hot, 300e6, 0.05 * 300e6);
+}
+
+// The element-stress criterion (m 20) tells compression from tension as a brittle solid
+// does: the 60 um cube breaks in compression at more than five times its tensile
+// strength (measured 7.2, 7.4 over three packings: docs/validation.md), where the beam criteria
+// reach 1.5 (von Mises, Coulomb-Mohr on the fibres) and 3.2 (on the section). Each test at 0.1 GPa,
+// the compression's platen four times faster (halving it moves the peak by -2 %).
+TEST(StrengthTests, ElementStressCompressesFarAboveItsTension) {
+    const fs::path file = source_dir() / "cases/verification/strength_tension.toml";
+    const std::string es = " --set micro.failure_criterion=element_stress"
+                           " --set micro.compressive_ratio=20 --set micro.failure_stress=1e8";
+    auto peak = [&](const std::string& name, const std::string& extra) {
+        const fs::path out = temp_dir(name);
+        const auto r = run_abrade("run " + file.string() + " -q -o " + out.string() + es + extra);
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        const auto s = read_json(out / "summary.json");
+        return std::max(-s["measures_min"]["top.force_z_sum"].get<double>(),
+                        s["measures_max"]["top.force_z_sum"].get<double>()) /
+               3.6e-9;
+    };
+    const double tension = peak("element_stress_tension", " --set run.t_end=6e-6");
+    const double compression =
+        peak("element_stress_compression", " --set 'condition.pull.velocity=[0,0,-0.04]'"
+                                           " --set run.t_end=14e-6");
+    std::printf("element stress, m 20, 0.1 GPa: tension %.1f MPa, compression %.1f MPa: %.2f\n",
+                tension / 1e6, compression / 1e6, compression / tension);
+    EXPECT_GT(compression, 5.0 * tension);
+    EXPECT_LT(tension, 1e8) << "no sample is stronger than its micro strength";
 }

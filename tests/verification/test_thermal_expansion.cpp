@@ -99,3 +99,40 @@ TEST(ThermalExpansion, LayerHeldOnItsSidesCarriesTheBiaxialStress) {
                 sigma / 1e6, expected / 1e6, e / 1e9, nu, 100 * (sigma / expected - 1));
     EXPECT_NEAR(sigma, expected, 0.10 * std::abs(expected));
 }
+
+// A steady linear temperature along a free bar (cases/verification/gradient_expansion.toml):
+// each slab widens by alpha (T_slab - T_ref) and the bar lengthens by alpha (T_mean -
+// T_ref), within 2 %; the beams' mean axial stress is under 1e-3 of E alpha dT, with E
+// the case's macro modulus (the extremes, printed, are the network's local swings).
+TEST(ThermalExpansion, LinearGradientIsTakenWithoutStress) {
+    const fs::path file = source_dir() / "cases/verification/gradient_expansion.toml";
+    const fs::path out = temp_dir("gradient_expansion");
+    const auto r = run_abrade("run " + file.string() + " -q -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const core::CaseFile c = core::CaseFile::load(file);
+    const fs::path csv = out / "series.csv";
+    const double alpha = c.reals("material.expansion_coefficients")[0];
+    const double t_ref = c.real("material.expansion_reference");
+    for (const std::string slab : {"low", "high"}) {
+        const double t = csv_last(csv, slab + ".temperature_mean_C");
+        for (const char* a : {"xx", "yy"}) {
+            const double strain = csv_last(csv, slab + ".strain_" + a);
+            std::printf("%s slab at %.1f C: strain_%s %.4e against alpha dT %.4e (%+.2f %%)\n",
+                        slab.c_str(), t, a, strain, alpha * (t - t_ref),
+                        100 * (strain / (alpha * (t - t_ref)) - 1));
+            EXPECT_NEAR(strain, alpha * (t - t_ref), 0.02 * alpha * (t - t_ref)) << slab << a;
+        }
+    }
+    const double t_mean = csv_last(csv, "body.temperature_mean_C");
+    const double axial = csv_last(csv, "body.strain_zz");
+    EXPECT_NEAR(axial, alpha * (t_mean - t_ref), 0.02 * alpha * (t_mean - t_ref));
+    const double scale =
+        c.reals("material.youngs_modulus")[0] * alpha *
+        (c.real("condition.hot.temperature") - c.real("condition.cold.temperature"));
+    const double mean = csv_last(csv, "body.beam_stress_mean_Pa");
+    std::printf("gradient: bar strain_zz %.4e against %.4e; beam stress mean %.3g Pa (%.1e of E "
+                "alpha dT), extremes %.3g / %.3g Pa\n",
+                axial, alpha * (t_mean - t_ref), mean, mean / scale,
+                csv_last(csv, "body.beam_stress_min_Pa"), csv_last(csv, "body.beam_stress_max_Pa"));
+    EXPECT_LT(std::abs(mean), 1e-3 * scale);
+}
