@@ -83,6 +83,18 @@ void publish(Scene& s) {
               [&b] { return std::span<const double>(b.shear_stress()); });
         flags("broken", beam, [&b] { return std::span<const unsigned char>(b.broken()); });
         reals("break_time", "s", beam, 1, [&b] { return std::span<const double>(b.break_time()); });
+        // What a criterion other than von Mises compares with the strength, and the
+        // element-stress criterion's tensors (xx, yy, zz, yz, xz, xy of each element's
+        // neighbourhood): where a grain is about to fail, for ParaView.
+        using mechanics::FailureCriterion;
+        if (b.criterion() != FailureCriterion::VonMises)
+            reals("equivalent_stress", "Pa", beam, 1,
+                  [&b] { return std::span<const double>(b.equivalent_stress()); });
+        if (b.criterion() == FailureCriterion::ElementStress)
+            reals("element_stress", "Pa", FieldLocation::Element, 6, [&b] {
+                const auto& t = b.neighbourhood_stress();
+                return std::span<const double>(t.data()->data(), 6 * t.size());
+            });
     }
     // A settled scene's contact patch (the paper's cases keep their series).
     if (s.mech && s.mech->settling)

@@ -110,6 +110,7 @@ class CohesiveBeams final : public core::StateOwner {
     /// virial, and the volume mean over it and its bonded neighbours (what it reads).
     const std::vector<Sym3>& element_stress() const { return element_stress_; }
     const std::vector<Sym3>& neighbourhood_stress() const { return neighbourhood_stress_; }
+    FailureCriterion criterion() const { return criterion_; }
     /// The stress a beam's strength is compared with, of the last update_stress.
     const std::vector<double>& equivalent_stress() const {
         return criterion_ == FailureCriterion::VonMises ? sigma_vm_ : sigma_eq_;

@@ -175,3 +175,52 @@ output_interval = "0.1 ms"
         EXPECT_DOUBLE_EQ(temp[static_cast<size_t>(i)], 293.15) << "element " << i;
     EXPECT_GT(*std::max_element(temp.begin(), temp.end()), 293.15 + 50.0);
 }
+
+// The element-stress criterion publishes what it reads: each element's neighbourhood
+// stress (6 components, Pa) and each beam's equivalent stress. In the tension case,
+// elastic at 0.3 us, the volume-weighted mean of sigma_zz over the middle half is the
+// platen's stress within 1 % (measured +0.2 %; over the whole body it reads 8 % low:
+// the platens' reactions act at centres inside the faces). A von Mises run has neither.
+TEST(ResultsFile, ElementStressCriterionPublishesItsTensors) {
+    const fs::path dir = temp_dir("results_element_stress");
+    const std::string file = (source_dir() / "cases/verification/strength_tension.toml").string();
+    const std::string common = " -q --set micro.failure_stress=1e12 --set run.t_end=0.3e-6"
+                               " --set output.results_h5=true -o ";
+    auto r = run_abrade("run " + file + common + (dir / "es").string() +
+                        " --set micro.failure_criterion=element_stress");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    r = run_abrade("run " + file + common + (dir / "vm").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    {
+        const H5Handle f = h5::open_file((dir / "vm/results.h5").string());
+        EXPECT_FALSE(h5::exists(h5::open_group(f, "data/0/elements"), "element_stress"));
+        EXPECT_FALSE(h5::exists(h5::open_group(f, "data/0/beams"), "equivalent_stress"));
+    }
+    const H5Handle f = h5::open_file((dir / "es/results.h5").string());
+    const H5Handle data = h5::open_group(f, "data");
+    std::vector<long> steps;
+    for (const auto& name : h5::children(data))
+        steps.push_back(std::stol(name));
+    const H5Handle last =
+        h5::open_group(data, std::to_string(*std::max_element(steps.begin(), steps.end())));
+    const H5Handle el = h5::open_group(last, "elements");
+    ASSERT_TRUE(h5::exists(el, "element_stress"));
+    EXPECT_EQ(unit_of(el, "element_stress"), "Pa");
+    EXPECT_TRUE(h5::exists(h5::open_group(last, "beams"), "equivalent_stress"));
+    const std::vector<double> t = h5::read_doubles(el, "element_stress");
+    const H5Handle body = h5::open_group(f, "body");
+    const std::vector<double> radius = h5::read_doubles(body, "radius");
+    const std::vector<double> x = h5::read_doubles(body, "reference_position");
+    ASSERT_EQ(t.size(), 6 * radius.size());
+    double weighted = 0.0, volume = 0.0;
+    for (size_t i = 0; i < radius.size(); ++i)
+        if (x[3 * i + 2] > 15e-6 && x[3 * i + 2] < 45e-6) {
+            const double v = radius[i] * radius[i] * radius[i];
+            weighted += v * t[6 * i + 2];
+            volume += v;
+        }
+    const double platen = -csv_last(dir / "es/series.csv", "top.force_z_sum") / 3.6e-9;
+    std::printf("element stress: middle's mean sigma_zz %.4g Pa, platen %.4g Pa (%+.2f %%)\n",
+                weighted / volume, platen, 100 * (weighted / volume / platen - 1));
+    EXPECT_NEAR(weighted / volume, platen, 0.01 * platen);
+}
