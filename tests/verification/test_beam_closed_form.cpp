@@ -218,8 +218,7 @@ TEST(BeamClosedForm, CoulombMohrTellsTensionFromCompression) {
 // The element-stress criterion on one beam between two elements of volume V: each
 // element's virial is N L n n^T / 2 V (N the axial force), so is their neighbourhood's
 // and the beam's; in tension it breaks at sigma_1 = N L / 2 V = its strength, in
-// compression only at m times that. The virial of every element, times its volume,
-// sums to the beams' total virial.
+// compression only at m times that.
 TEST(BeamClosedForm, ElementStressTellsTensionFromCompression) {
     const double m = 8.0, strain = 2e-4, volume = 3e-17;
     for (const double sign : {1.0, -1.0}) {

@@ -213,9 +213,7 @@ TEST(CaseScenes, CantileverDeflection) {
 
     core::Body body = core::pack(core::packing_params(ct));
     core::make_sets(ct, body);
-    double all = 0.0;
-    for (Index i = 0; i < body.elements.size(); ++i)
-        all += body.elements.volume(i);
+    const std::vector<double> share = core::volume_shares(body);
     // Each slab's axial force: its stress times its volume over its length, shared by
     // its elements in proportion to their volumes (as the stress measure's volume is).
     std::vector<std::pair<double, double>> force_at; // (x of an element's centre, force)
@@ -224,10 +222,9 @@ TEST(CaseScenes, CantileverDeflection) {
         const double length =
             ct.reals("set." + slab + ".max")[2] - ct.reals("set." + slab + ".min")[2];
         const double sigma = csv_last(series, slab + ".stress_zz_Pa");
-        for (const Index i : body.sets.get(slab)) {
-            const double v = body.shape.volume() * body.elements.volume(i) / all;
-            force_at.emplace_back(body.elements.position[i].x(), sigma * v / length);
-        }
+        for (const Index i : body.sets.get(slab))
+            force_at.emplace_back(body.elements.position[i].x(),
+                                  sigma * share[static_cast<size_t>(i)] / length);
     }
     double f_sum = 0.0, moment = 0.0;
     for (const auto& [x, f] : force_at) {
