@@ -227,6 +227,12 @@ std::vector<KeySpec> make_keys() {
     positive(add("load.pressure", T::Real, "Pa", "105e6", "p_r on the pressure surface."));
     positive(add("load.pressure_radius", T::Real, "m", "",
                  "R_ps: F = p_r pi R_ps^2 (default: the radius of the body's flat top)."));
+    positive(add("load.descent_speed", T::Real, "m/s", "1.0",
+                 "servo_descent: how fast the grain comes down when nothing holds it (the "
+                 "servo's speed under the whole load)."));
+    positive(add("load.descent_time", T::Real, "s", "",
+                 "servo_descent: the time the descent takes to follow the grain's force "
+                 "balance (default a tenth of the wave transit, wave_transit_s)."));
     positive(add("workpiece.speed", T::Real, "m/s", "30.0",
                  "Sliding speed s (friction power, friction_heating)."));
     positive(add("workpiece.youngs_modulus", T::Real, "Pa", "210e9",

@@ -89,6 +89,20 @@ void build_load(Scene& s) {
     }
 }
 
+void build_servo_descent(Scene& s) {
+    MechanicsStage& m = *s.mech;
+    std::vector<unsigned char> bonded;
+    if (m.beams) {
+        bonded.assign(static_cast<size_t>(m.s.size()), 0);
+        for (Index k = 0; k < m.beams->size(); ++k) {
+            bonded[static_cast<size_t>(m.beams->first()[k])] = 1;
+            bonded[static_cast<size_t>(m.beams->second()[k])] = 1;
+        }
+    }
+    const double tau = s.c.real_if("load.descent_time").value_or(0.1 * m.wave_transit_s);
+    m.descent.emplace(2, m.total_load, s.c.real("load.descent_speed"), tau, std::move(bonded));
+}
+
 void build_settling(Scene& s) {
     MechanicsStage::Settling p;
     const double transit = s.mech->wave_transit_s;

@@ -14,6 +14,7 @@ void build_pair_contact(Scene& s);
 void build_adhesion(Scene& s);
 void build_pair_friction(Scene& s);
 void build_load(Scene& s);
+void build_servo_descent(Scene& s);
 void build_settling(Scene& s);
 void build_melting(Scene& s);
 void build_conduction(Scene& s);

@@ -150,6 +150,17 @@ std::vector<Effect> make_registry() {
          true,
          build_load,
          check_load});
+    add({"servo_descent",
+         "the loaded grain's mean motion along the load without inertia: a servo sets it "
+         "from the grain's force balance each step (the wheel's hold; mass scaling then "
+         "scales only the deformation)",
+         "mechanics",
+         {{"load", "the servo holds the loaded grain"}},
+         {},
+         {"load.descent_speed", "load.descent_time"},
+         "the fastest descent",
+         true,
+         build_servo_descent});
     add({"settling",
          "the load comes on in a damped ramp, without friction, heat or failure, until the "
          "workpiece carries it; t = 0 of the contact starts from rest after",

@@ -146,7 +146,41 @@ void MechanicsStage::forces(const std::vector<unsigned char>& third, bool check_
     if (beams) beams->add_forces(s);
     contacts->add_forces(s, third, beams.get());
     if (check_rest) residual_ = out_of_balance();
-    if (damping) damping_energy_ -= dt * damping->apply(s);
+    if (descent) descent->note_forces(s, third);
+    if (damping && descent) {
+        // The grain's descent is the servo's: damp its motion about it.
+        DampingFrame frame;
+        frame.velocity[descent->axis()] = descent->velocity();
+        frame.members.resize(static_cast<size_t>(n));
+        for (Index i = 0; i < n; ++i)
+            frame.members[static_cast<size_t>(i)] = descent->in_grain(s, third, i);
+        damping_energy_ -= dt * damping->apply(s, &frame);
+    } else if (damping) {
+        damping_energy_ -= dt * damping->apply(s);
+    }
+}
+
+void MechanicsStage::descent_before(const std::vector<unsigned char>& third) {
+    if (descent) descent->before_kick(s, third, dt);
+}
+
+// The servo's stiffness: the grain's contacts with the workpieces and with what it
+// does not carry (third body, rattlers), each kappa (an upper bound along the axis),
+// counted every tenth step (the pairs' count is a pass over the contact list).
+void MechanicsStage::descent_after(const std::vector<unsigned char>& third, long step) {
+    if (!descent) return;
+    if (step % 10 == 0) {
+        double n = 0.0;
+        if (laws.plane) {
+            const std::vector<double>& fn = contacts->plane_normal_force();
+            for (Index i = 0; i < s.size(); ++i)
+                if (fn[i] > 0 && descent->in_grain(s, third, i)) n += 1.0;
+        }
+        for (const WearContacts::Touch& c : contacts->touching_pairs(s, beams.get()))
+            if (descent->in_grain(s, third, c.i) != descent->in_grain(s, third, c.j)) n += 1.0;
+        descent_k_ = n * laws.normal.stiffness;
+    }
+    descent_power_ = descent->after_kick(s, third, dt, descent_k_);
 }
 
 void MechanicsStage::update_load(double t) {
@@ -186,9 +220,11 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
         const double ramp = std::min(1.0, t / p.ramp_time);
         for (Index i = 0; i < s.size(); ++i)
             load[i] = ramp * full[i];
+        descent_before(third);
         verlet.kick_drift(s, &load);
         forces(third, false, true);
         verlet.kick(s);
+        descent_after(third, k);
         if (tear_off) tear_off();
         if (k % p.check_interval != 0) continue;
         for (Index i = 0; i < s.size(); ++i)
@@ -255,10 +291,12 @@ void MechanicsStage::step(long step, double t, const std::vector<unsigned char>&
     for (const PrescribedVelocity& v : velocities)
         v.apply(s, t - 0.5 * dt);
     update_load(t);
+    descent_before(third);
     verlet.kick_drift(s, &load);
     forces(third, rest_tolerance_ > 0 && step % rest_interval_ == 0, true);
     if (step == inject_nan_step_) s.f[s.size() / 2].x() = std::numeric_limits<double>::quiet_NaN();
     verlet.kick(s);
+    descent_after(third, step);
     if (!friction_work_.empty()) {
         const std::vector<double>& p = contacts->plane_friction_power();
         for (Index i = 0; i < s.size(); ++i)
@@ -273,6 +311,7 @@ void MechanicsStage::after_step(long step, double t, const std::vector<unsigned 
     double moving = 0.0; // what the prescribed velocities put in
     for (const PrescribedVelocity& v : velocities)
         moving += v.power(s);
+    if (descent) moving += descent_power_;
     const bool energy = step % 10 == 0 || step == n_steps;
     const double strain = watch->check(step, t, energy, s, load, beams.get(), moving);
     // A grain on a workpiece: its own motion apart from the third body's.
@@ -290,7 +329,14 @@ void MechanicsStage::after_step(long step, double t, const std::vector<unsigned 
                 mass += s.mass[i];
             }
         }
-        const double rigid = mass > 0 ? 0.5 * momentum.squaredNorm() / mass : 0.0;
+        double rigid = mass > 0 ? 0.5 * momentum.squaredNorm() / mass : 0.0;
+        if (descent && mass > 0) {
+            // The descent has the servo's mass, not the scaled one.
+            const double p = momentum[descent->axis()];
+            const double along = (descent->mass() / mass - 1.0) * 0.5 * p * p / mass;
+            grain += along;
+            rigid += along;
+        }
         watch->note_grain(grain, rigid, strain + contacts->stored_energy(s, beams.get()), torn);
     }
     escape->apply(s);
@@ -299,6 +345,11 @@ void MechanicsStage::after_step(long step, double t, const std::vector<unsigned 
 void MechanicsStage::save(core::StateWriter& out) const {
     s.save(out);
     if (damping) out.real("damping_energy", damping_energy_);
+    if (descent) {
+        out.real("descent_velocity", descent->velocity());
+        out.real("descent_stiffness", descent_k_);
+        out.real("descent_fastest", descent->fastest());
+    }
     if (!friction_work_.empty()) out.real("friction_work", friction_work_total_);
     if (settled_) {
         out.real("settle_steps", static_cast<double>(settled_->steps));
@@ -315,6 +366,10 @@ void MechanicsStage::save(core::StateWriter& out) const {
 void MechanicsStage::restore(const core::StateReader& in) {
     s.restore(in);
     if (damping) damping_energy_ = in.real("damping_energy");
+    if (descent) {
+        descent->restore(in.real("descent_velocity"), in.real("descent_fastest"));
+        descent_k_ = in.real("descent_stiffness");
+    }
     if (!friction_work_.empty()) friction_work_total_ = in.real("friction_work");
     if (settling)
         settled_ = Settled{static_cast<long>(in.real("settle_steps")),
@@ -356,6 +411,7 @@ void MechanicsStage::add_measures(nlohmann::json& m) const {
     m["load_N"] = total_load;
     m["contact_rebuilds"] = contacts->rebuilds();
     if (damping) m["damping_energy_J"] = damping_energy_;
+    if (descent) m["descent_fastest_m_s"] = descent->fastest();
     if (!friction_work_.empty()) m["friction_work_J"] = friction_work_total_;
     if (settled_) {
         m["settle_steps"] = settled_->steps;

@@ -12,6 +12,7 @@
 #include "mechanics/energy_watch.hpp"
 #include "mechanics/escape_guard.hpp"
 #include "mechanics/integrator.hpp"
+#include "mechanics/servo_descent.hpp"
 #include "mechanics/set_loads.hpp"
 #include "mechanics/time_step.hpp"
 #include "mechanics/wear_contacts.hpp"
@@ -39,6 +40,8 @@ class MechanicsStage final : public core::StateOwner {
     std::vector<mechanics::SetForce> set_forces;
     /// Damping ([damping]); none when the case has none.
     std::optional<mechanics::Damping> damping;
+    /// Effect servo_descent: the grain's mean motion along the load without inertia.
+    std::optional<mechanics::ServoDescent> descent;
     /// Effect settling: the load comes on in a damped ramp, without friction (and
     /// without failure unless asked), until the workpieces carry it; then the
     /// velocities are zeroed and the contact's t = 0 begins.
@@ -131,7 +134,12 @@ class MechanicsStage final : public core::StateOwner {
     void update_load(double t);
     std::vector<Vec3> constant_load_;
     double damping_energy_ = 0.0; ///< J taken out by damping so far
-    long inject_nan_step_ = -1;   ///< test hook ABRADE_TEST_INJECT_NAN=STEP
+    double descent_power_ = 0.0;  ///< W the servo put in over the last step
+    /// servo_descent around a step's kicks (no-ops without it).
+    void descent_before(const std::vector<unsigned char>& third);
+    void descent_after(const std::vector<unsigned char>& third, long step);
+    double descent_k_ = 0.0;    ///< N/m, the servo's contact stiffness (every tenth step)
+    long inject_nan_step_ = -1; ///< test hook ABRADE_TEST_INJECT_NAN=STEP
 };
 
 } // namespace abrade::coupling

@@ -99,7 +99,12 @@ void publish(Scene& s) {
     // A settled scene's contact patch (the paper's cases keep their series).
     if (s.mech && s.mech->settling)
         cols.insert(cols.end(), {{"contact_area", "m2", "contact_area_um2", 1e12},
-                                 {"contact_radius", "m", "contact_radius_um", 1e6}});
+                                 {"contact_radius", "m", "contact_radius_um", 1e6},
+                                 {"grain_kinetic_to_elastic", "-", "grain_kinetic_to_elastic"},
+                                 {"grain_internal_kinetic_to_elastic", "-",
+                                  "grain_internal_kinetic_to_elastic"}});
+    if (s.mech && s.mech->descent)
+        cols.push_back({"descent_velocity", "m/s", "descent_velocity_m_s"});
     // A case's own planes: each one's reaction (the paper's workpiece keeps its series).
     if (s.mech && s.mech->laws.plane && !s.c.names("plane").empty())
         for (const auto& w : s.workpieces)

@@ -52,8 +52,11 @@ void output(Scene& s, double t) {
     }
     if (s.mech && s.mech->settling) {
         const double a = s.mech->contacts->touching_area();
-        row.insert(row.end(), {a, std::sqrt(a / kPi)});
+        // The largest ratios since the last row: a row's instant would miss the peaks.
+        const auto [grain, internal] = s.mech->watch->take_grain_window();
+        row.insert(row.end(), {a, std::sqrt(a / kPi), grain, internal});
     }
+    if (s.mech && s.mech->descent) row.push_back(s.mech->descent->velocity());
     if (s.mech && s.mech->laws.plane && !s.c.names("plane").empty())
         for (const double f : s.mech->contacts->plane_forces(s.mech->s))
             row.push_back(f);

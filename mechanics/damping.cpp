@@ -4,11 +4,14 @@
 
 namespace abrade::mechanics {
 
-double Damping::apply(ElementState& s) const {
+double Damping::apply(ElementState& s, const DampingFrame* frame) const {
     double power = 0.0;
     auto sign = [](double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; };
     for (const Index i : set) {
-        Vec3 df = -viscous * s.mass[i] * s.v[i];
+        const Vec3 v = frame && frame->members[static_cast<size_t>(i)]
+                           ? Vec3(s.v[i] - frame->velocity)
+                           : s.v[i];
+        Vec3 df = -viscous * s.mass[i] * v;
         Vec3 dm = -viscous * s.inertia[i] * s.w[i];
         // A held degree of freedom moves as prescribed: damping it would only
         // falsify the force it reads (a platen's reaction) and the energy taken out.
@@ -17,7 +20,7 @@ double Damping::apply(ElementState& s) const {
             if (held & (FixX << a))
                 df[a] = 0.0;
             else
-                df[a] -= local * std::abs(s.f[i][a]) * sign(s.v[i][a]);
+                df[a] -= local * std::abs(s.f[i][a]) * sign(v[a]);
             if (held & FixRotation)
                 dm[a] = 0.0;
             else
@@ -25,7 +28,7 @@ double Damping::apply(ElementState& s) const {
         }
         s.f[i] += df;
         s.torque[i] += dm;
-        power += df.dot(s.v[i]) + dm.dot(s.w[i]);
+        power += df.dot(v) + dm.dot(s.w[i]);
     }
     return power;
 }

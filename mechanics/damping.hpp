@@ -11,11 +11,20 @@
 
 namespace abrade::mechanics {
 
+/// A moving frame the damping reads velocities in: its members' translation is
+/// damped relative to `velocity` (servo_descent: the grain's descent is the servo's,
+/// and damping it would only shake the grain about it).
+struct DampingFrame {
+    Vec3 velocity = Vec3::Zero();
+    std::vector<unsigned char> members; ///< 1 for the elements that move with it
+};
+
 struct Damping {
     double local = 0.0, viscous = 0.0; ///< -, 1/s
     std::vector<Index> set;            ///< the damped elements
-    /// Takes the damping forces out of s.f and s.torque; returns their power (W, <= 0).
-    double apply(ElementState& s) const;
+    /// Takes the damping forces out of s.f and s.torque; returns their power (W, <= 0),
+    /// in the frame where one is given.
+    double apply(ElementState& s, const DampingFrame* frame = nullptr) const;
 };
 
 } // namespace abrade::mechanics

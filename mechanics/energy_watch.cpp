@@ -59,8 +59,16 @@ void EnergyWatch::note_grain(double kinetic, double rigid, double elastic, doubl
     if (elastic > 0) {
         grain_ratio_max_ = std::max(grain_ratio_max_, kinetic / elastic);
         internal_ratio_max_ = std::max(internal_ratio_max_, (kinetic - rigid) / elastic);
+        grain_window_ = std::max(grain_window_, kinetic / elastic);
+        internal_window_ = std::max(internal_window_, (kinetic - rigid) / elastic);
     }
     third_ke_max_ = std::max(third_ke_max_, third_kinetic);
+}
+
+std::pair<double, double> EnergyWatch::take_grain_window() {
+    const std::pair<double, double> w{grain_window_, internal_window_};
+    grain_window_ = internal_window_ = 0.0;
+    return w;
 }
 
 void EnergyWatch::save(core::StateWriter& out) const {
@@ -71,6 +79,8 @@ void EnergyWatch::save(core::StateWriter& out) const {
     out.real("grain_kinetic_to_elastic_max", grain_ratio_max_);
     out.real("grain_internal_kinetic_to_elastic_max", internal_ratio_max_);
     out.real("third_body_kinetic_max", third_ke_max_);
+    out.real("grain_window", grain_window_);
+    out.real("grain_internal_window", internal_window_);
 }
 
 void EnergyWatch::restore(const core::StateReader& in) {
@@ -81,6 +91,8 @@ void EnergyWatch::restore(const core::StateReader& in) {
     grain_ratio_max_ = in.real("grain_kinetic_to_elastic_max");
     internal_ratio_max_ = in.real("grain_internal_kinetic_to_elastic_max");
     third_ke_max_ = in.real("third_body_kinetic_max");
+    grain_window_ = in.real("grain_window");
+    internal_window_ = in.real("grain_internal_window");
 }
 
 } // namespace abrade::mechanics

@@ -8,6 +8,8 @@
 #include "mechanics/cohesive_beams.hpp"
 #include "mechanics/time_step.hpp"
 
+#include <utility>
+
 namespace abrade::mechanics {
 
 class EnergyWatch final : public core::StateOwner {
@@ -32,6 +34,9 @@ class EnergyWatch final : public core::StateOwner {
     /// The same without the centre of mass's motion: the grain's internal dynamics.
     double grain_internal_kinetic_to_elastic_max() const { return internal_ratio_max_; }
     double third_body_kinetic_max() const { return third_ke_max_; }
+    /// The grain's two ratios, the largest since the last call (for a series row);
+    /// they start again from zero.
+    std::pair<double, double> take_grain_window();
     /// After the step's second kick; `check_energy` on every tenth step and the last.
     /// other_power: W put in by other means than the loads (prescribed motion).
     /// Returns the beams' strain energy at an energy check (J), 0 otherwise.
@@ -48,6 +53,7 @@ class EnergyWatch final : public core::StateOwner {
     CriticalStep crit_;
     double work_ = 0.0, last_energy_ = kInf, stored0_ = 0.0, ke_ratio_max_ = 0.0;
     double grain_ratio_max_ = 0.0, internal_ratio_max_ = 0.0, third_ke_max_ = 0.0;
+    double grain_window_ = 0.0, internal_window_ = 0.0;
 };
 
 } // namespace abrade::mechanics

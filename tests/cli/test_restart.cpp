@@ -146,6 +146,23 @@ TEST(Restart, HalfAndHalfIsBitForBitWithPairFriction) {
     EXPECT_FALSE(h5::read_doubles(h5::open_group(half, "contacts"), "shear_stretch").empty());
 }
 
+// The servo's descent (its velocity and stiffness) and damping in its frame are
+// state too.
+TEST(Restart, HalfAndHalfIsBitForBitWithTheServoDescent) {
+    const fs::path dir = temp_dir("restart_servo");
+    std::string c = small_coupled_case("restart_servo");
+    const std::string load = "\"load\"";
+    c.replace(c.find(load), load.size(), load + ", \"servo_descent\"");
+    write_file(dir / "case.toml", c + "\n[damping]\nlocal = 0.3\n");
+    run(dir, "-o " + (dir / "full").string());
+    run(dir, "-o " + (dir / "half").string() + " --set run.t_end=0.1ms");
+    run(dir,
+        "-o " + (dir / "rest").string() + " --restart " + (dir / "half/checkpoint.h5").string());
+    expect_same_state(dir / "full/checkpoint.h5", dir / "rest/checkpoint.h5");
+    EXPECT_EQ(read_file(dir / "full/series.csv"), read_file(dir / "rest/series.csv"));
+    EXPECT_GT(summary(dir / "full")["descent_fastest_m_s"].get<double>(), 0.0);
+}
+
 TEST(Restart, CheckpointThatDoesNotFitIsRefused) {
     const fs::path dir = temp_dir("restart_refused");
     write_file(dir / "case.toml", small_coupled_case("refused"));

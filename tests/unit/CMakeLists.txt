@@ -6,4 +6,4 @@ vtk_module_autoinit(TARGETS unit_viz MODULES ${VTK_LIBRARIES})
 abrade_test(unit_thermal unit SOURCES test_property_table.cpp test_thermal_jacobian.cpp
             LIBS abrade_thermal)
 abrade_test(unit_mechanics unit SOURCES test_adhesion.cpp test_integrator.cpp test_thread_shares.cpp
-            test_workpiece_planes.cpp LIBS abrade_mechanics)
+            test_workpiece_planes.cpp test_servo_descent.cpp LIBS abrade_mechanics)

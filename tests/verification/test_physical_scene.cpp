@@ -69,3 +69,30 @@ TEST(PhysicalScene, MassScalingNoneIsTheRealDensity) {
     const auto s = nlohmann::json::parse(read_file(out / "summary.json"));
     EXPECT_EQ(s["micro_density_kg_m3"].get<double>(), 3900.0);
 }
+
+// servo_descent: the grain's descent follows its force balance without the scaled
+// mass's inertia, so it settles within one period of the bounce the inertial grain
+// makes on its contact springs (settle_contact_period_s; without the servo it rings
+// for several, 1.96 ms against 0.52 ms), and the same heat conservation holds.
+TEST(PhysicalScene, ServoSettlesTheGrainWithoutItsInertia) {
+    const nlohmann::json s =
+        run("physical_servo",
+            " --set 'effects.list=[\"beams\", \"failure\", \"plane_contact\", \"friction\", "
+            "\"pair_contact\", \"adhesion\", \"load\", \"servo_descent\", \"settling\", "
+            "\"conduction\", \"contact_conduction\", \"friction_heating\", \"melting\", "
+            "\"temperature_stiffness\", \"temperature_strength\"]'");
+    const double settle = s["settle_time_s"], period = s["settle_contact_period_s"];
+    std::printf("settled in %.3g s (%g steps) against the inertial grain's contact period "
+                "%.3g s; fastest descent %.3g m/s; grain kinetic / elastic at most %.3g "
+                "(about its mean %.3g)\n",
+                settle, s["settle_steps"].get<double>(), period,
+                s["descent_fastest_m_s"].get<double>(),
+                s["grain_kinetic_to_elastic_max"].get<double>(),
+                s["grain_internal_kinetic_to_elastic_max"].get<double>());
+    EXPECT_GE(s["settle_workpiece_share"].get<double>(), 0.99);
+    EXPECT_LT(s["settle_residual"].get<double>(), 1e-3);
+    EXPECT_LT(settle, period);
+    EXPECT_LE(s["descent_fastest_m_s"].get<double>(), 1.0); // load.descent_speed
+    const double work = s["friction_work_J"], heat = s["friction_heat_J"];
+    EXPECT_NEAR(heat, 0.52 * work, 1e-6 * 0.52 * work);
+}
