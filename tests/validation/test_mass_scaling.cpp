@@ -24,14 +24,16 @@ nlohmann::json run_at(double wave_fraction, const std::string& tag, const std::s
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return nlohmann::json::parse(read_file(out / "summary.json"));
 }
+// The lighter run's figure over the case's.
+double ratio(const nlohmann::json& light, const nlohmann::json& base, const char* key) {
+    return light[key].get<double>() / base[key].get<double>();
+}
 } // namespace
 
 TEST(MassScaling, QuarterDensityMovesWearAndPeakByAtMostTenPercent) {
     const auto base = run_at(0.005, "case"), light = run_at(0.0025, "quarter");
-    const double wear =
-        light["wear_volume_mm3"].get<double>() / base["wear_volume_mm3"].get<double>();
-    const double peak = light["peak_grain_temperature_C"].get<double>() /
-                        base["peak_grain_temperature_C"].get<double>();
+    const double wear = ratio(light, base, "wear_volume_mm3"),
+                 peak = ratio(light, base, "peak_grain_temperature_C");
     std::printf("a quarter of the density: wear %+.1f %%, peak %+.1f %%, grain kinetic / elastic "
                 "%.3g -> %.3g\n",
                 100 * (wear - 1), 100 * (peak - 1),
@@ -54,10 +56,8 @@ TEST(MassScaling, WithTheServoAtAFixedResponseTimeAQuarterDensityHoldsTheWear) {
         "--set damping.local=0.7 --set load.descent_time=4.25e-7";
     const auto base = run_at(0.005, "servo_case", sets),
                light = run_at(0.0025, "servo_quarter", sets);
-    const double wear =
-        light["wear_volume_mm3"].get<double>() / base["wear_volume_mm3"].get<double>();
-    const double peak = light["peak_grain_temperature_C"].get<double>() /
-                        base["peak_grain_temperature_C"].get<double>();
+    const double wear = ratio(light, base, "wear_volume_mm3"),
+                 peak = ratio(light, base, "peak_grain_temperature_C");
     std::printf("servo, a quarter of the density: wear %+.1f %% (%.4g -> %.4g mm3), peak %+.1f "
                 "%%, grain kinetic / elastic about its mean %.3g -> %.3g\n",
                 100 * (wear - 1), base["wear_volume_mm3"].get<double>(),
