@@ -214,6 +214,13 @@ std::vector<KeySpec> make_keys() {
     range(add("contact.tangential_stiffness_ratio", T::Real, "-", "0.285714",
               "Pair friction: k_t / kappa (2/7, LAMMPS's usual choice)."),
           1e-3, 10);
+    add("contact.conduction_radius", T::String, "-", "\"overlap\"",
+        "contact_conduction: the contact radius a of G = 2 K a. overlap: sqrt(R_eff delta), "
+        "the DEM overlap's; hertz: the real contact's, (3 F R_eff / 4 E*)^(1/3) for the "
+        "contact spring's force F = kappa delta, E* = E / 2 (1 - nu^2) from "
+        "material.youngs_modulus at its first temperature and material.poisson (a DEM "
+        "contact stiffness gives the wrong contact area for heat).")
+        .choices = {"hertz", "overlap"};
     range(add("contact.adhesion", T::Real, "-", "1e-3",
               "gamma: third body with grain and with third body (F = gamma kappa R_eff)."),
           0, 1);

@@ -154,6 +154,10 @@ void build_friction_heating(Scene& s) {
 }
 void build_contact_conduction(Scene& s) {
     s.heat->contact_conduction = true;
+    if (s.c.string("contact.conduction_radius") == "hertz")
+        s.heat->contact_radius = thermal::ContactRadius::hertz(
+            s.c.real("contact.stiffness"), s.c.reals("material.youngs_modulus").front(),
+            s.c.real("material.poisson"));
 }
 void build_temperature_stiffness(Scene& s) {
     s.beam_temperature.set_stiffness_table(s.c);

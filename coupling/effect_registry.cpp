@@ -240,12 +240,13 @@ std::vector<Effect> make_registry() {
          true,
          build_melting});
     add({"contact_conduction",
-         "heat through element contacts no intact beam joins, G = 2 K a, a = sqrt(R_eff overlap)",
+         "heat through element contacts no intact beam joins, G = 2 K a, a = sqrt(R_eff overlap) "
+         "or the real (Hertz) contact's radius",
          "thermal",
          {{"pair_contact", "it conducts through the element contacts"},
           {"conduction", "it is a path of heat conduction"}},
          {},
-         {},
+         {"contact.conduction_radius"},
          "",
          true,
          build_contact_conduction});

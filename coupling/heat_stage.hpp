@@ -7,6 +7,7 @@
 #include "core/case_file.hpp"
 #include "core/series_table.hpp"
 #include "core/state_io.hpp"
+#include "thermal/contact_radius.hpp"
 #include "thermal/cvode_solver.hpp"
 #include "thermal/thermal_network.hpp"
 
@@ -41,6 +42,7 @@ class HeatStage final : public core::StateOwner {
     /// A set held at a temperature (K) from the start.
     void hold(const std::vector<Index>& set, double kelvin);
     bool contact_conduction = false;
+    thermal::ContactRadius contact_radius; ///< contact.conduction_radius
 
     /// Once the sources are in: the solver at the initial temperature. broken: the
     /// beams that no longer conduct (empty without beams).

@@ -146,14 +146,15 @@ void MechanicsStage::forces(const std::vector<unsigned char>& third, bool check_
     if (beams) beams->add_forces(s);
     contacts->add_forces(s, third, beams.get());
     if (check_rest) residual_ = out_of_balance();
-    if (descent) descent->note_forces(s, third);
+    if (descent) {
+        // A step's forces follow its descent_before, which found the members.
+        if (!loaded) descent->update_members(s, third);
+        descent->note_forces(s);
+    }
     if (damping && descent) {
         // The grain's descent is the servo's: damp its motion about it.
-        DampingFrame frame;
+        DampingFrame frame{Vec3::Zero(), &descent->members()};
         frame.velocity[descent->axis()] = descent->velocity();
-        frame.members.resize(static_cast<size_t>(n));
-        for (Index i = 0; i < n; ++i)
-            frame.members[static_cast<size_t>(i)] = descent->in_grain(s, third, i);
         damping_energy_ -= dt * damping->apply(s, &frame);
     } else if (damping) {
         damping_energy_ -= dt * damping->apply(s);
@@ -161,26 +162,29 @@ void MechanicsStage::forces(const std::vector<unsigned char>& third, bool check_
 }
 
 void MechanicsStage::descent_before(const std::vector<unsigned char>& third) {
-    if (descent) descent->before_kick(s, third, dt);
+    if (!descent) return;
+    descent->update_members(s, third);
+    descent->before_kick(s, dt);
 }
 
 // The servo's stiffness: the grain's contacts with the workpieces and with what it
 // does not carry (third body, rattlers), each kappa (an upper bound along the axis),
 // counted every tenth step (the pairs' count is a pass over the contact list).
-void MechanicsStage::descent_after(const std::vector<unsigned char>& third, long step) {
+void MechanicsStage::descent_after(long step) {
     if (!descent) return;
     if (step % 10 == 0) {
+        const std::vector<unsigned char>& grain = descent->members();
         double n = 0.0;
         if (laws.plane) {
             const std::vector<double>& fn = contacts->plane_normal_force();
             for (Index i = 0; i < s.size(); ++i)
-                if (fn[i] > 0 && descent->in_grain(s, third, i)) n += 1.0;
+                if (fn[i] > 0 && grain[static_cast<size_t>(i)]) n += 1.0;
         }
         for (const WearContacts::Touch& c : contacts->touching_pairs(s, beams.get()))
-            if (descent->in_grain(s, third, c.i) != descent->in_grain(s, third, c.j)) n += 1.0;
+            if (grain[static_cast<size_t>(c.i)] != grain[static_cast<size_t>(c.j)]) n += 1.0;
         descent_k_ = n * laws.normal.stiffness;
     }
-    descent_power_ = descent->after_kick(s, third, dt, descent_k_);
+    descent_power_ = descent->after_kick(s, dt, descent_k_);
 }
 
 void MechanicsStage::update_load(double t) {
@@ -209,7 +213,7 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
     const double magnitude = total.norm();
     std::optional<Damping> kept = std::move(damping);
     const double kept_energy = damping_energy_;
-    damping = Damping{p.damping, 0.0, {}};
+    damping = Damping{p.damping, 0.0, {}, {}};
     for (Index i = 0; i < s.size(); ++i)
         damping->set.push_back(i);
     contacts->set_friction(false);
@@ -224,7 +228,7 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
         verlet.kick_drift(s, &load);
         forces(third, false, true);
         verlet.kick(s);
-        descent_after(third, k);
+        descent_after(k);
         if (tear_off) tear_off();
         if (k % p.check_interval != 0) continue;
         for (Index i = 0; i < s.size(); ++i)
@@ -286,6 +290,15 @@ std::vector<double> MechanicsStage::take_friction_work() {
     return out;
 }
 
+double MechanicsStage::take_workpiece_force() {
+    const double f =
+        workpiece_window_time_ > 0 ? workpiece_window_impulse_ / workpiece_window_time_ : 0.0;
+    workpiece_impulse_ += workpiece_window_impulse_;
+    workpiece_time_ += workpiece_window_time_;
+    workpiece_window_impulse_ = workpiece_window_time_ = 0.0;
+    return f;
+}
+
 void MechanicsStage::step(long step, double t, const std::vector<unsigned char>& third) {
     const Integrator& verlet = integrator();
     for (const PrescribedVelocity& v : velocities)
@@ -296,7 +309,14 @@ void MechanicsStage::step(long step, double t, const std::vector<unsigned char>&
     forces(third, rest_tolerance_ > 0 && step % rest_interval_ == 0, true);
     if (step == inject_nan_step_) s.f[s.size() / 2].x() = std::numeric_limits<double>::quiet_NaN();
     verlet.kick(s);
-    descent_after(third, step);
+    descent_after(step);
+    if (settled_) {
+        double f = 0.0;
+        for (const double fi : contacts->plane_normal_force())
+            f += fi;
+        workpiece_window_impulse_ += f * dt;
+        workpiece_window_time_ += dt;
+    }
     if (!friction_work_.empty()) {
         const std::vector<double>& p = contacts->plane_friction_power();
         for (Index i = 0; i < s.size(); ++i)
@@ -347,6 +367,7 @@ void MechanicsStage::save(core::StateWriter& out) const {
     if (damping) out.real("damping_energy", damping_energy_);
     if (descent) {
         out.real("descent_velocity", descent->velocity());
+        out.real("descent_drift", descent->drift());
         out.real("descent_stiffness", descent_k_);
         out.real("descent_fastest", descent->fastest());
     }
@@ -356,6 +377,10 @@ void MechanicsStage::save(core::StateWriter& out) const {
         out.real("settle_time", settled_->time);
         out.real("settle_wall_s", settled_->wall_s);
         out.real("settle_share", settled_->share);
+        out.real("workpiece_impulse", workpiece_impulse_);
+        out.real("workpiece_time", workpiece_time_);
+        out.real("workpiece_window_impulse", workpiece_window_impulse_);
+        out.real("workpiece_window_time", workpiece_window_time_);
         out.real("settle_residual", settled_->residual);
         out.real("settle_contact_period", settled_->contact_period);
         out.real("settle_contact_radius", settled_->contact_radius);
@@ -367,7 +392,8 @@ void MechanicsStage::restore(const core::StateReader& in) {
     s.restore(in);
     if (damping) damping_energy_ = in.real("damping_energy");
     if (descent) {
-        descent->restore(in.real("descent_velocity"), in.real("descent_fastest"));
+        descent->restore(in.real("descent_velocity"), in.real("descent_drift"),
+                         in.real("descent_fastest"));
         descent_k_ = in.real("descent_stiffness");
     }
     if (!friction_work_.empty()) friction_work_total_ = in.real("friction_work");
@@ -380,6 +406,12 @@ void MechanicsStage::restore(const core::StateReader& in) {
                            in.real("settle_contact_period"),
                            in.real("settle_contact_radius"),
                            static_cast<long>(in.real("settle_touching"))};
+    if (settling) {
+        workpiece_impulse_ = in.real("workpiece_impulse");
+        workpiece_time_ = in.real("workpiece_time");
+        workpiece_window_impulse_ = in.real("workpiece_window_impulse");
+        workpiece_window_time_ = in.real("workpiece_window_time");
+    }
 }
 
 std::vector<core::StateOwner*> MechanicsStage::owners() {
@@ -422,6 +454,12 @@ void MechanicsStage::add_measures(nlohmann::json& m) const {
         m["settle_contact_period_s"] = settled_->contact_period;
         m["settle_contact_radius_um"] = 1e6 * settled_->contact_radius;
         m["settle_touching_elements"] = settled_->touching;
+        const double time = workpiece_time_ + workpiece_window_time_;
+        // What the workpieces carried while sliding, on average: a descent that
+        // lags the wear leaves part of the load unbalanced.
+        if (time > 0 && total_load > 0)
+            m["workpiece_force_over_load"] =
+                (workpiece_impulse_ + workpiece_window_impulse_) / time / total_load;
         if (settling->hertz_radius > 0) {
             m["hertz_contact_radius_um"] = 1e6 * settling->hertz_radius;
             m["settle_contact_radius_over_hertz"] =

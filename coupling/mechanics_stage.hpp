@@ -85,6 +85,9 @@ class MechanicsStage final : public core::StateOwner {
     std::vector<double> take_friction_work();
     /// J the plane friction did over the whole run (with track_friction_work).
     double friction_work() const { return friction_work_total_; }
+    /// A settled scene's mean normal force on the workpieces since the last call (N),
+    /// over every element touching them (the third body's too); starts again.
+    double take_workpiece_force();
     /// One step to time t: kick, drift, forces, kick.
     void step(long step, double t, const std::vector<unsigned char>& third);
     /// After the step and the coupling: energy watch (with the grain apart from the
@@ -128,6 +131,10 @@ class MechanicsStage final : public core::StateOwner {
     std::optional<Settled> settled_;    ///< after settle(), for the summary and checkpoints
     std::vector<double> friction_work_; ///< J per element since the last take (if tracked)
     double friction_work_total_ = 0.0;
+    /// N s on the workpieces since the settled start, and since the last take, and
+    /// the time of each (a settled scene only).
+    double workpiece_impulse_ = 0.0, workpiece_window_impulse_ = 0.0;
+    double workpiece_time_ = 0.0, workpiece_window_time_ = 0.0;
     bool strained_ = false;     ///< initial.strain given
     double beam_energy0_ = 0.0; ///< J the start holds in its beams (strain, expansion)
     /// The set forces at time t on top of the constant load.
@@ -137,7 +144,7 @@ class MechanicsStage final : public core::StateOwner {
     double descent_power_ = 0.0;  ///< W the servo put in over the last step
     /// servo_descent around a step's kicks (no-ops without it).
     void descent_before(const std::vector<unsigned char>& third);
-    void descent_after(const std::vector<unsigned char>& third, long step);
+    void descent_after(long step);
     double descent_k_ = 0.0;    ///< N/m, the servo's contact stiffness (every tenth step)
     long inject_nan_step_ = -1; ///< test hook ABRADE_TEST_INJECT_NAN=STEP
 };

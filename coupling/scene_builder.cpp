@@ -102,7 +102,8 @@ void publish(Scene& s) {
                                  {"contact_radius", "m", "contact_radius_um", 1e6},
                                  {"grain_kinetic_to_elastic", "-", "grain_kinetic_to_elastic"},
                                  {"grain_internal_kinetic_to_elastic", "-",
-                                  "grain_internal_kinetic_to_elastic"}});
+                                  "grain_internal_kinetic_to_elastic"},
+                                 {"workpiece_force", "N", "workpiece_force_N"}});
     if (s.mech && s.mech->descent)
         cols.push_back({"descent_velocity", "m/s", "descent_velocity_m_s"});
     // A case's own planes: each one's reaction (the paper's workpiece keeps its series).
@@ -146,7 +147,7 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
         const std::string set = c.string("damping.set");
         if (!set.empty() && !body.sets.has(set))
             c.fail("damping.set", "this body has no set '" + set + "'");
-        mechanics::Damping d{c.real("damping.local"), c.real("damping.viscous"), {}};
+        mechanics::Damping d{c.real("damping.local"), c.real("damping.viscous"), {}, {}};
         if (set.empty())
             for (Index i = 0; i < body.elements.size(); ++i)
                 d.set.push_back(i);

@@ -23,12 +23,14 @@ double seconds_since(Clock::time_point t0) {
 }
 
 // The contacts' conduction over the next interval (effect contact_conduction): every
-// touching pair no intact beam joins, contact radius a = sqrt(R_eff overlap).
+// touching pair no intact beam joins, contact radius a = sqrt(R_eff overlap), or with
+// contact.conduction_radius = hertz the real contact's for the spring's force.
 void conduct_contacts(Scene& s) {
     if (!s.heat || !s.mech || !s.heat->contact_conduction) return;
+    const thermal::ContactRadius& radius = s.heat->contact_radius;
     std::vector<thermal::ThermalNetwork::ContactPair> pairs;
     for (const auto& t : s.mech->contacts->touching_pairs(s.mech->s, s.mech->beams.get()))
-        pairs.push_back({t.i, t.j, std::sqrt(t.r_eff * t.overlap)});
+        pairs.push_back({t.i, t.j, radius(t.r_eff, t.overlap)});
     s.heat->set_contacts(pairs);
 }
 
@@ -54,7 +56,8 @@ void output(Scene& s, double t) {
         const double a = s.mech->contacts->touching_area();
         // The largest ratios since the last row: a row's instant would miss the peaks.
         const auto [grain, internal] = s.mech->watch->take_grain_window();
-        row.insert(row.end(), {a, std::sqrt(a / kPi), grain, internal});
+        row.insert(row.end(),
+                   {a, std::sqrt(a / kPi), grain, internal, s.mech->take_workpiece_force()});
     }
     if (s.mech && s.mech->descent) row.push_back(s.mech->descent->velocity());
     if (s.mech && s.mech->laws.plane && !s.c.names("plane").empty())

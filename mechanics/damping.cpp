@@ -5,10 +5,13 @@
 namespace abrade::mechanics {
 
 double Damping::apply(ElementState& s, const DampingFrame* frame) const {
-    double power = 0.0;
     auto sign = [](double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; };
-    for (const Index i : set) {
-        const Vec3 v = frame && frame->members[static_cast<size_t>(i)]
+    const auto m = static_cast<Index>(set.size());
+    power_.resize(set.size());
+#pragma omp parallel for schedule(static)
+    for (Index k = 0; k < m; ++k) {
+        const Index i = set[static_cast<size_t>(k)];
+        const Vec3 v = frame && (*frame->members)[static_cast<size_t>(i)]
                            ? Vec3(s.v[i] - frame->velocity)
                            : s.v[i];
         Vec3 df = -viscous * s.mass[i] * v;
@@ -28,8 +31,12 @@ double Damping::apply(ElementState& s, const DampingFrame* frame) const {
         }
         s.f[i] += df;
         s.torque[i] += dm;
-        power += df.dot(v) + dm.dot(s.w[i]);
+        power_[static_cast<size_t>(k)] = df.dot(v) + dm.dot(s.w[i]);
     }
+    // Summed in the set's order: the same bits on any thread count.
+    double power = 0.0;
+    for (const double p : power_)
+        power += p;
     return power;
 }
 

@@ -16,15 +16,16 @@ namespace abrade::mechanics {
 /// and damping it would only shake the grain about it).
 struct DampingFrame {
     Vec3 velocity = Vec3::Zero();
-    std::vector<unsigned char> members; ///< 1 for the elements that move with it
+    const std::vector<unsigned char>* members = nullptr; ///< 1 for the elements moving with it
 };
 
 struct Damping {
     double local = 0.0, viscous = 0.0; ///< -, 1/s
-    std::vector<Index> set;            ///< the damped elements
+    std::vector<Index> set;            ///< the damped elements, each once
     /// Takes the damping forces out of s.f and s.torque; returns their power (W, <= 0),
     /// in the frame where one is given.
     double apply(ElementState& s, const DampingFrame* frame = nullptr) const;
+    mutable std::vector<double> power_; ///< apply's per-element powers, summed in order
 };
 
 } // namespace abrade::mechanics
