@@ -237,9 +237,13 @@ std::vector<core::SeriesColumn> HeatStage::columns(bool balance) {
 }
 
 void HeatStage::add_row(std::vector<double>& row, const core::Body& body,
-                        const std::vector<unsigned char>* broken, bool balance) {
+                        const std::vector<unsigned char>* broken, bool balance,
+                        const std::vector<unsigned char>* fixed) {
     const auto& temp = temperatures();
-    const double now = *std::max_element(temp.begin(), temp.end());
+    // Over the elements in the scene: a carried-off one keeps its removal temperature.
+    double now = -kInf;
+    for (size_t e = 0; e < temp.size(); ++e)
+        if (!fixed || !mechanics::removed((*fixed)[e])) now = std::max(now, temp[e]);
     peak_ = std::max(peak_, now);
     row.push_back(now);
     row.push_back(isotherm_height(body, temp, 200.0 + kZeroCelsius, broken));

@@ -81,8 +81,10 @@ class HeatStage final : public core::StateOwner {
     /// Series columns: peak_temperature, isotherm_200C_height, and with balance the
     /// heat in, the enthalpy and the solver's steps.
     static std::vector<core::SeriesColumn> columns(bool balance);
+    /// fixed: the elements' flags, to leave the removed ones out of the peak.
     void add_row(std::vector<double>& row, const core::Body& body,
-                 const std::vector<unsigned char>* broken, bool balance);
+                 const std::vector<unsigned char>* broken, bool balance,
+                 const std::vector<unsigned char>* fixed = nullptr);
     void add_measures(nlohmann::json& m, const core::Body& body,
                       const std::vector<unsigned char>* broken) const;
 

@@ -63,7 +63,8 @@ void output(Scene& s, double t) {
     if (s.mech && s.mech->laws.plane && !s.c.names("plane").empty())
         for (const double f : s.mech->contacts->plane_forces(s.mech->s))
             row.push_back(f);
-    if (s.heat) s.heat->add_row(row, s.body, s.broken(), !s.mech);
+    if (s.heat)
+        s.heat->add_row(row, s.body, s.broken(), !s.mech, s.mech ? &s.mech->s.fixed : nullptr);
     if (s.measures)
         s.measures->add_row(row, s.mech ? &s.mech->s : nullptr, s.start_positions,
                             s.heat ? &s.heat->temperatures() : nullptr,

@@ -69,13 +69,17 @@ struct Stress {
     return {sigma, tau, std::sqrt(sigma * sigma + 3.0 * tau * tau), bending};
 }
 
+/// Coulomb-Mohr's sigma_1 - sigma_3 / m for a normal stress s and a shear tau
+/// (principal stresses s / 2 +- sqrt(s^2 / 4 + tau^2)).
+inline double mohr_envelope(double s, double tau, double inverse_ratio) {
+    const double r = std::sqrt(0.25 * s * s + tau * tau);
+    return 0.5 * s + r - inverse_ratio * (0.5 * s - r);
+}
+
 /// Coulomb-Mohr's equivalent tensile stress of the worse extreme fibre (header).
 inline double coulomb_mohr(const Stress& st, double inverse_ratio) {
-    auto fibre = [&](double s) {
-        const double r = std::sqrt(0.25 * s * s + st.tau * st.tau);
-        return 0.5 * s + r - inverse_ratio * (0.5 * s - r);
-    };
-    return std::max(fibre(st.sigma), fibre(st.sigma - 2.0 * st.bending));
+    return std::max(mohr_envelope(st.sigma, st.tau, inverse_ratio),
+                    mohr_envelope(st.sigma - 2.0 * st.bending, st.tau, inverse_ratio));
 }
 
 /// The same envelope on the beam's section as a whole (header): s = N / A, tau =
@@ -85,8 +89,7 @@ inline double axial_coulomb_mohr(const Kinematics& k, double rb, double inverse_
     const double s = k.axial / c.area;
     const double shear = k.n.cross(k.mi + k.mj).norm() / k.len;
     const double tau = shear / c.area + std::abs(k.torsion) * rb / c.polar;
-    const double r = std::sqrt(0.25 * s * s + tau * tau);
-    return 0.5 * s + r - inverse_ratio * (0.5 * s - r);
+    return mohr_envelope(s, tau, inverse_ratio);
 }
 /// Coulomb-Mohr's sigma_1 - sigma_3 / m of a stress tensor (xx, yy, zz, yz, xz, xy).
 inline double coulomb_mohr_of(const std::array<double, 6>& t, double inverse_ratio) {

@@ -1,9 +1,9 @@
-// Issue 18's mass-scaling target on the main job (label study: about 8 minutes on one
+// Issue 18's mass-scaling target on the main job (label study: about 9 minutes on one
 // thread, so CI leaves it out; run it with ctest --test-dir build -L study): with a
 // quarter of the case's micro density, the wear volume and the peak temperature of
 // the intact grain move by at most 10 %. Measured with the servo's descent: the wear
-// by +5.8 %, the peak by +1.6 % (docs/validation.md). The second holds the servo's
-// response time to the same bound (about 6 minutes).
+// by +5.0 %, the peak by -0.1 % (docs/validation.md). The second holds the servo's
+// response time to the same bound (about 7 minutes).
 #include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -46,7 +46,7 @@ TEST(MassScaling, QuarterDensityMovesWearAndPeakByAtMostTenPercent) {
 
 // The servo's response time (load.descent_time, a tenth of the wave transit:
 // 4.25e-7 s in the case) is the descent's one numerical parameter: a quarter of it
-// moves the wear and the peak by at most 10 % too (measured: wear -4.9 %).
+// moves the wear and the peak by at most 10 % too (measured: wear -4.4 %, peak +0.3 %).
 TEST(MassScaling, AQuarterOfTheServosResponseTimeMovesWearAndPeakByAtMostTenPercent) {
     const auto base = run_at(0.005, "tau_case"),
                quick = run_at(0.005, "tau_quarter", " --set load.descent_time=1.0625e-7");
