@@ -310,6 +310,13 @@ std::vector<KeySpec> make_keys() {
         add("run.dt", T::Real, "s", "", "Mechanical time step (default: dt_factor x dt_crit)."));
     positive(add("run.dt_factor", T::Real, "-", "0.1",
                  "Mechanical step as a fraction of the critical-step estimate."));
+    add("run.rotation", T::String, "-", "\"exact\"",
+        "How the drift turns each element's orientation: exact (the half angle's sine and "
+        "cosine, renormalised by a square root; every published series) or series (its "
+        "Taylor series to sixth order, renormalised to first order, where every half angle "
+        "of a block of four elements is under 0.02 rad, else exact: as accurate, other "
+        "rounding, a cheaper step; docs/speed.md).")
+        .choices = {"exact", "series"};
     range(add("run.rest_tolerance", T::Real, "-", "0.0",
               "Stop at rest: when the largest out-of-balance force on a free degree of "
               "freedom, over the mean reaction of the held elements and load of the loaded "

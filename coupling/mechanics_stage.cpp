@@ -61,6 +61,8 @@ MechanicsStage::MechanicsStage(const core::CaseFile& c, const core::Body& body)
         for (Index i = 0; i < s.size(); ++i)
             s.x[i] += s.x[i].cwiseProduct(Vec3(e[0], e[1], e[2]));
     rest_tolerance_ = c.real("run.rest_tolerance");
+    rotation_ = c.string("run.rotation") == "series" ? mechanics::Rotation::Series
+                                                     : mechanics::Rotation::Exact;
     rest_interval_ = c.integer("run.rest_check_interval");
     contact.stiffness = c.real("contact.stiffness");
     contact.restitution = c.real("contact.restitution");
@@ -130,7 +132,7 @@ double MechanicsStage::out_of_balance() const {
 
 const mechanics::Integrator& MechanicsStage::integrator() {
     if (!integrator_ || !integrator_->fits(s, dt))
-        integrator_.emplace(s, IntegratorSettings{dt, 0.0});
+        integrator_.emplace(s, IntegratorSettings{dt, 0.0, rotation_});
     return *integrator_;
 }
 

@@ -55,12 +55,44 @@ namespace {
 struct FourTurns {
     double ax[4], ay[4], az[4];        ///< rotation vectors
     double qx[4], qy[4], qz[4], qw[4]; ///< orientations, turned in place
-    void turn() {
+    void turn(Rotation rotation) {
+        if (rotation == Rotation::Series && turn_series()) return;
 #if defined(__AVX2__)
         turn_avx2();
 #else
         turn_lanes();
 #endif
+    }
+    /// The series of Rotation::Series, when every lane's half angle is small enough
+    /// (else nothing is turned and it returns false). Horner's scheme in h^2 for
+    /// cos h and sin h / h; the product dq * q as turn_lanes(); then q times
+    /// (3 - |q|^2) / 2, which is 1 / |q| to second order in |q|^2 - 1.
+    bool turn_series() {
+        double h2[4];
+        bool small = true;
+        for (int k = 0; k < 4; ++k) {
+            h2[k] = 0.25 * (ax[k] * ax[k] + ay[k] * ay[k] + az[k] * az[k]);
+            small &= h2[k] < kSeriesHalfAngle * kSeriesHalfAngle;
+        }
+        if (!small) return false;
+        for (int k = 0; k < 4; ++k) {
+            const double h = h2[k];
+            const double dw = 1.0 + h * (-1.0 / 2.0 + h * (1.0 / 24.0 - h * (1.0 / 720.0)));
+            const double sinc =
+                0.5 * (1.0 + h * (-1.0 / 6.0 + h * (1.0 / 120.0 - h * (1.0 / 5040.0))));
+            const double dx = sinc * ax[k], dy = sinc * ay[k], dz = sinc * az[k];
+            const double bx = qx[k], by = qy[k], bz = qz[k], bw = qw[k];
+            const double x = (dw * bx + dy * bz) - (dz * by - dx * bw);
+            const double y = (dw * by + dy * bw) + (dz * bx - dx * bz);
+            const double z = (dw * bz - dy * bx) + (dz * bw + dx * by);
+            const double w = (dw * bw - dy * by) - (dz * bz + dx * bx);
+            const double scale = 1.5 - 0.5 * ((x * x + z * z) + (y * y + w * w));
+            qx[k] = scale * x;
+            qy[k] = scale * y;
+            qz[k] = scale * z;
+            qw[k] = scale * w;
+        }
+        return true;
     }
     void turn_lanes() {
         double a[4], half[4], sn[4], cs[4], inv[4];
@@ -125,7 +157,7 @@ struct FourTurns {
 };
 } // namespace
 
-Quat rotated(const Vec3& angle, const Quat& q) {
+Quat rotated(const Vec3& angle, const Quat& q, Rotation rotation) {
     FourTurns four{};
     for (int k = 0; k < 4; ++k) {
         four.ax[k] = angle.x();
@@ -136,7 +168,7 @@ Quat rotated(const Vec3& angle, const Quat& q) {
         four.qz[k] = q.z();
         four.qw[k] = q.w();
     }
-    four.turn();
+    four.turn(rotation);
     return Quat(four.qw[0], four.qx[0], four.qy[0], four.qz[0]);
 }
 
@@ -168,7 +200,7 @@ void Integrator::kick_drift(ElementState& s, const std::vector<Vec3>* load) cons
             s.f[i] = load ? (*load)[i] : Vec3::Zero();
             s.torque[i].setZero();
         }
-        four.turn();
+        four.turn(settings_.rotation);
         for (Index k = 0; k < count; ++k)
             s.q[first + k] = Quat(four.qw[k], four.qx[k], four.qy[k], four.qz[k]);
     }

@@ -12,11 +12,23 @@
 
 namespace abrade::mechanics {
 
+/// How the drift turns an orientation. Exact: the unit quaternion of the angle's
+/// sine and cosine (Eigen's AngleAxis), renormalised by a square root; every
+/// measured series was made so. Series: the same rotation from the half angle's
+/// Taylor series to its sixth order, renormalised to first order; used only when
+/// every half angle of a block of four is below kSeriesHalfAngle (else exact), where
+/// the series' truncation is under a thousandth of double's rounding. As accurate,
+/// cheaper (no sine, cosine, square root or division), other bits.
+enum class Rotation { Exact, Series };
+/// The largest half angle (rad) the series turns by: h^8 / 8! < 1e-19 there.
+inline constexpr double kSeriesHalfAngle = 2e-2;
+
 struct IntegratorSettings {
     double dt = 0.0;
     /// Cundall's local non-viscous damping (0 = off, the default): each force
     /// component is reduced by damping * |F| in the direction of the velocity.
     double local_damping = 0.0;
+    Rotation rotation = Rotation::Exact;
 };
 
 /// The integrator of a scene whose masses are set: it holds half the step over
@@ -47,7 +59,7 @@ class Integrator {
 
 /// q turned by the rotation vector angle (rad): exp(angle / 2) q, renormalised; the
 /// same bits as Eigen's (AngleAxisd(|angle|, angle / |angle|) * q).normalized().
-Quat rotated(const Vec3& angle, const Quat& q);
+Quat rotated(const Vec3& angle, const Quat& q, Rotation rotation = Rotation::Exact);
 /// Sets every force and torque to zero, for a first force evaluation.
 void clear_forces(ElementState& s);
 

@@ -88,12 +88,12 @@ static void on_both_bodies(const std::string& name,
 }
 const bool kBeamKernelRegistered = (on_both_bodies("BM_BeamKernel", beam_kernel), true);
 
-static void BM_MechanicalStep(benchmark::State& state) {
+static void mechanical_step(benchmark::State& state, Rotation rotation) {
     omp_set_num_threads(static_cast<int>(state.range(0)));
     const core::Body& b = bottom_zone();
     ElementState s = ElementState::at_rest(b.elements, 1.62e13);
     CohesiveBeams beams(b.beams, b.elements, BeamSection{});
-    const Integrator verlet(s, {0.1 * critical_time_step(s, &beams, 1e6).dt, 0.0});
+    const Integrator verlet(s, {0.1 * critical_time_step(s, &beams, 1e6).dt, 0.0, rotation});
     for (auto& v : s.v)
         v = Vec3(1e-4, 0, 0);
     for (auto _ : state) {
@@ -108,7 +108,19 @@ static void BM_MechanicalStep(benchmark::State& state) {
     state.counters["per_core"] = benchmark::Counter(steps / static_cast<double>(state.range(0)),
                                                     benchmark::Counter::kIsRate);
 }
+// The bonded step with each of run.rotation's turns (exact: every published series).
+static void BM_MechanicalStep(benchmark::State& state) {
+    mechanical_step(state, Rotation::Exact);
+}
+static void BM_MechanicalStepSeries(benchmark::State& state) {
+    mechanical_step(state, Rotation::Series);
+}
 BENCHMARK(BM_MechanicalStep)->Arg(1)->Arg(2)->UseRealTime()->ComputeStatistics("min", fastest);
+BENCHMARK(BM_MechanicalStepSeries)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->ComputeStatistics("min", fastest);
 
 // Contacts of the wear scene on the bottom-zone body: the plane, friction, pairs not
 // bonded (through the neighbour list) and adhesion, as every wear step runs them.

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
+#include <limits>
 #include <random>
 
 using namespace abrade;
@@ -87,6 +89,56 @@ TEST(Integrator, RotationHasEigensBits) {
     EXPECT_EQ(differ, 0);
     const Quat q(0.5, 0.5, 0.5, 0.5);
     EXPECT_TRUE(same_bits(rotated(Vec3::Zero(), q), q)); // no turn: untouched
+}
+
+// Rotation::Series against the exact turn: within a few roundings for every half
+// angle the series takes (a wrong fourth-order coefficient, 1/25 for 1/24, misses
+// by 5e-12; the renormalisation absorbs most of an error in cos h, and the sixth
+// orders' terms sit at the rounding), and the exact turn itself above that.
+TEST(Integrator, SeriesRotationIsTheExactOneToRounding) {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    double worst = 0.0, worst_norm = 0.0;
+    int above = 0, above_differ = 0;
+    for (int k = 0; k < 200000; ++k) {
+        const Vec3 angle = random_vector(rng, 0.08 * std::pow(10.0, -8.0 * u(rng)));
+        const Quat q(Eigen::AngleAxisd(6 * u(rng), random_vector(rng, 1).normalized()));
+        const Quat exact = rotated(angle, q), series = rotated(angle, q, Rotation::Series);
+        if (0.5 * angle.norm() >= kSeriesHalfAngle) {
+            ++above;
+            if (!same_bits(exact, series)) ++above_differ;
+            continue;
+        }
+        worst = std::max(worst, (exact.coeffs() - series.coeffs()).cwiseAbs().maxCoeff());
+        worst_norm = std::max(worst_norm, std::abs(series.norm() - 1.0));
+    }
+    EXPECT_GT(above, 1000);
+    EXPECT_EQ(above_differ, 0);
+    EXPECT_LT(worst, 4 * std::numeric_limits<double>::epsilon());
+    EXPECT_LT(worst_norm, 4 * std::numeric_limits<double>::epsilon());
+}
+
+// A million turns by the same small angle: the first-order renormalisation keeps
+// the quaternion unit and the turned orientation follows the closed form,
+// exp(N angle / 2) q, as closely as the exact turn does.
+TEST(Integrator, SeriesRotationStaysUnitOverAMillionTurns) {
+    const Vec3 angle(3e-3, -2e-3, 1e-3);
+    const int turns = 1000000;
+    const Quat start(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
+    Quat exact = start, series = start;
+    for (int k = 0; k < turns; ++k) {
+        exact = rotated(angle, exact);
+        series = rotated(angle, series, Rotation::Series);
+    }
+    const double total = turns * angle.norm();
+    const Quat closed = Quat(Eigen::AngleAxisd(total, angle.normalized())) * start;
+    const double off_exact = (exact.coeffs() - closed.coeffs()).cwiseAbs().maxCoeff();
+    const double off_series = (series.coeffs() - closed.coeffs()).cwiseAbs().maxCoeff();
+    std::printf("after %d turns: exact %.3g, series %.3g off the closed form; |q| - 1 %.3g\n",
+                turns, off_exact, off_series, series.norm() - 1.0);
+    EXPECT_LT(std::abs(series.norm() - 1.0), 1e-14);
+    EXPECT_LT(off_series, 1e-9); // the closed form's own angle carries 1e6 x rounding
+    EXPECT_LT(off_series, 10 * off_exact + 1e-12);
 }
 
 TEST(Integrator, StepHasTheBitsOfEigensExpressions) {
