@@ -68,6 +68,13 @@ struct FourTurns {
     /// cos h and sin h / h; the product dq * q as turn_lanes(); then q times
     /// (3 - |q|^2) / 2, which is 1 / |q| to second order in |q|^2 - 1.
     bool turn_series() {
+#if defined(__AVX2__)
+        return turn_series_avx2();
+#else
+        return turn_series_lanes();
+#endif
+    }
+    bool turn_series_lanes() {
         double h2[4];
         bool small = true;
         for (int k = 0; k < 4; ++k) {
@@ -123,6 +130,39 @@ struct FourTurns {
         }
     }
 #if defined(__AVX2__)
+    // turn_series_lanes() in registers, the same operations lane by lane.
+    bool turn_series_avx2() {
+        const auto ld = [](const double* p) { return _mm256_loadu_pd(p); };
+        const auto set = [](double x) { return _mm256_set1_pd(x); };
+        const auto mul = [](__m256d p, __m256d q) { return _mm256_mul_pd(p, q); };
+        const auto add = [](__m256d p, __m256d q) { return _mm256_add_pd(p, q); };
+        const auto sub = [](__m256d p, __m256d q) { return _mm256_sub_pd(p, q); };
+        const __m256d vx = ld(ax), vy = ld(ay), vz = ld(az);
+        const __m256d h = mul(set(0.25), add(add(mul(vx, vx), mul(vy, vy)), mul(vz, vz)));
+        const __m256d small =
+            _mm256_cmp_pd(h, set(kSeriesHalfAngle * kSeriesHalfAngle), _CMP_LT_OQ);
+        if (_mm256_movemask_pd(small) != 0xF) return false;
+        const __m256d dw = add(
+            set(1.0),
+            mul(h, add(set(-1.0 / 2.0), mul(h, sub(set(1.0 / 24.0), mul(h, set(1.0 / 720.0)))))));
+        const __m256d sinc = mul(
+            set(0.5),
+            add(set(1.0), mul(h, add(set(-1.0 / 6.0),
+                                     mul(h, sub(set(1.0 / 120.0), mul(h, set(1.0 / 5040.0))))))));
+        const __m256d dx = mul(sinc, vx), dy = mul(sinc, vy), dz = mul(sinc, vz);
+        const __m256d bx = ld(qx), by = ld(qy), bz = ld(qz), bw = ld(qw);
+        const __m256d x = sub(add(mul(dw, bx), mul(dy, bz)), sub(mul(dz, by), mul(dx, bw)));
+        const __m256d y = add(add(mul(dw, by), mul(dy, bw)), sub(mul(dz, bx), mul(dx, bz)));
+        const __m256d z = add(sub(mul(dw, bz), mul(dy, bx)), add(mul(dz, bw), mul(dx, by)));
+        const __m256d w = sub(sub(mul(dw, bw), mul(dy, by)), add(mul(dz, bz), mul(dx, bx)));
+        const __m256d scale =
+            sub(set(1.5), mul(set(0.5), add(add(mul(x, x), mul(z, z)), add(mul(y, y), mul(w, w)))));
+        _mm256_storeu_pd(qx, mul(scale, x));
+        _mm256_storeu_pd(qy, mul(scale, y));
+        _mm256_storeu_pd(qz, mul(scale, z));
+        _mm256_storeu_pd(qw, mul(scale, w));
+        return true;
+    }
     // turn_lanes() with the four lanes in one register each (the compiler left
     // the divisions one at a time).
     void turn_avx2() {
