@@ -48,6 +48,43 @@ inline void Integrator::half_kick(ElementState& s, Index i) const {
 }
 
 namespace {
+/// dq * q component by component, in Eigen's vectorised order of operations; T is
+/// double (one lane) or, with AVX2, __m256d (four), whose operators below are the
+/// same operations lane by lane.
+template <class T> struct Product {
+    T x, y, z, w;
+    Product(T dw, T dx, T dy, T dz, T bx, T by, T bz, T bw)
+        : x((dw * bx + dy * bz) - (dz * by - dx * bw)),
+          y((dw * by + dy * bw) + (dz * bx - dx * bz)),
+          z((dw * bz - dy * bx) + (dz * bw + dx * by)),
+          w((dw * bw - dy * by) - (dz * bz + dx * bx)) {}
+    /// |.|^2 summed as Eigen's reduction pairs lanes.
+    T squared_norm() const { return (x * x + z * z) + (y * y + w * w); }
+};
+/// cos h and sin h / (2 h) from h^2 (Rotation::Series), Horner's scheme.
+template <class T> T series_cos(T h, T one) {
+    return one + h * (T(-1.0 / 2.0) + h * (T(1.0 / 24.0) - h * T(1.0 / 720.0)));
+}
+template <class T> T series_half_sinc(T h, T one) {
+    return T(0.5) * (one + h * (T(-1.0 / 6.0) + h * (T(1.0 / 120.0) - h * T(1.0 / 5040.0))));
+}
+
+#if defined(__AVX2__)
+/// __m256d with the arithmetic Product and the series need (no fused operations:
+/// each is the one instruction, as the lanes' scalar code).
+struct V4 {
+    __m256d v;
+    V4(__m256d x) : v(x) {}
+    explicit V4(double x) : v(_mm256_set1_pd(x)) {}
+    static V4 load(const double* p) { return _mm256_loadu_pd(p); }
+    void store(double* p) const { _mm256_storeu_pd(p, v); }
+    friend V4 operator*(V4 a, V4 b) { return _mm256_mul_pd(a.v, b.v); }
+    friend V4 operator+(V4 a, V4 b) { return _mm256_add_pd(a.v, b.v); }
+    friend V4 operator-(V4 a, V4 b) { return _mm256_sub_pd(a.v, b.v); }
+    friend V4 operator/(V4 a, V4 b) { return _mm256_div_pd(a.v, b.v); }
+};
+#endif
+
 /// Four elements' orientations turned by their rotation vectors (rad), each lane
 /// as rotated() turns one: lane by lane the loops are the same operations, which
 /// the compiler runs four at a time (square roots and divisions were most of the
@@ -64,9 +101,9 @@ struct FourTurns {
 #endif
     }
     /// The series of Rotation::Series, when every lane's half angle is small enough
-    /// (else nothing is turned and it returns false). Horner's scheme in h^2 for
-    /// cos h and sin h / h; the product dq * q as turn_lanes(); then q times
-    /// (3 - |q|^2) / 2, which is 1 / |q| to second order in |q|^2 - 1.
+    /// (else nothing is turned and it returns false); the product dq * q as the
+    /// exact turn's, then q times (3 - |q|^2) / 2, which is 1 / |q| to second order
+    /// in |q|^2 - 1.
     bool turn_series() {
 #if defined(__AVX2__)
         return turn_series_avx2();
@@ -83,21 +120,14 @@ struct FourTurns {
         }
         if (!small) return false;
         for (int k = 0; k < 4; ++k) {
-            const double h = h2[k];
-            const double dw = 1.0 + h * (-1.0 / 2.0 + h * (1.0 / 24.0 - h * (1.0 / 720.0)));
-            const double sinc =
-                0.5 * (1.0 + h * (-1.0 / 6.0 + h * (1.0 / 120.0 - h * (1.0 / 5040.0))));
-            const double dx = sinc * ax[k], dy = sinc * ay[k], dz = sinc * az[k];
-            const double bx = qx[k], by = qy[k], bz = qz[k], bw = qw[k];
-            const double x = (dw * bx + dy * bz) - (dz * by - dx * bw);
-            const double y = (dw * by + dy * bw) + (dz * bx - dx * bz);
-            const double z = (dw * bz - dy * bx) + (dz * bw + dx * by);
-            const double w = (dw * bw - dy * by) - (dz * bz + dx * bx);
-            const double scale = 1.5 - 0.5 * ((x * x + z * z) + (y * y + w * w));
-            qx[k] = scale * x;
-            qy[k] = scale * y;
-            qz[k] = scale * z;
-            qw[k] = scale * w;
+            const double dw = series_cos(h2[k], 1.0), sinc = series_half_sinc(h2[k], 1.0);
+            const Product<double> p(dw, sinc * ax[k], sinc * ay[k], sinc * az[k], qx[k], qy[k],
+                                    qz[k], qw[k]);
+            const double scale = 1.5 - 0.5 * p.squared_norm();
+            qx[k] = scale * p.x;
+            qy[k] = scale * p.y;
+            qz[k] = scale * p.z;
+            qw[k] = scale * p.w;
         }
         return true;
     }
@@ -112,86 +142,56 @@ struct FourTurns {
             ::sincos(half[k], &sn[k], &cs[k]);
         for (int k = 0; k < 4; ++k) {
             // Eigen's AngleAxis to quaternion: cos and sin of the half angle about
-            // angle / a, then its vectorised product dq * q in its order of operations.
-            const double dw = cs[k], dx = sn[k] * (ax[k] / inv[k]), dy = sn[k] * (ay[k] / inv[k]),
-                         dz = sn[k] * (az[k] / inv[k]);
-            const double bx = qx[k], by = qy[k], bz = qz[k], bw = qw[k];
-            const double x = (dw * bx + dy * bz) - (dz * by - dx * bw);
-            const double y = (dw * by + dy * bw) + (dz * bx - dx * bz);
-            const double z = (dw * bz - dy * bx) + (dz * bw + dx * by);
-            const double w = (dw * bw - dy * by) - (dz * bz + dx * bx);
-            // normalized(): the squared norm summed as Eigen's reduction pairs lanes.
-            const double n = std::sqrt((x * x + z * z) + (y * y + w * w));
-            const bool turns = a[k] > 0;
-            qx[k] = turns ? x / n : bx;
-            qy[k] = turns ? y / n : by;
-            qz[k] = turns ? z / n : bz;
-            qw[k] = turns ? w / n : bw;
+            // angle / a, then normalized().
+            const Product<double> p(cs[k], sn[k] * (ax[k] / inv[k]), sn[k] * (ay[k] / inv[k]),
+                                    sn[k] * (az[k] / inv[k]), qx[k], qy[k], qz[k], qw[k]);
+            const double n = std::sqrt(p.squared_norm());
+            if (a[k] > 0) {
+                qx[k] = p.x / n;
+                qy[k] = p.y / n;
+                qz[k] = p.z / n;
+                qw[k] = p.w / n;
+            }
         }
     }
 #if defined(__AVX2__)
     // turn_series_lanes() in registers, the same operations lane by lane.
     bool turn_series_avx2() {
-        const auto ld = [](const double* p) { return _mm256_loadu_pd(p); };
-        const auto set = [](double x) { return _mm256_set1_pd(x); };
-        const auto mul = [](__m256d p, __m256d q) { return _mm256_mul_pd(p, q); };
-        const auto add = [](__m256d p, __m256d q) { return _mm256_add_pd(p, q); };
-        const auto sub = [](__m256d p, __m256d q) { return _mm256_sub_pd(p, q); };
-        const __m256d vx = ld(ax), vy = ld(ay), vz = ld(az);
-        const __m256d h = mul(set(0.25), add(add(mul(vx, vx), mul(vy, vy)), mul(vz, vz)));
+        const V4 vx = V4::load(ax), vy = V4::load(ay), vz = V4::load(az);
+        const V4 h = V4(0.25) * ((vx * vx + vy * vy) + vz * vz);
         const __m256d small =
-            _mm256_cmp_pd(h, set(kSeriesHalfAngle * kSeriesHalfAngle), _CMP_LT_OQ);
+            _mm256_cmp_pd(h.v, _mm256_set1_pd(kSeriesHalfAngle * kSeriesHalfAngle), _CMP_LT_OQ);
         if (_mm256_movemask_pd(small) != 0xF) return false;
-        const __m256d dw = add(
-            set(1.0),
-            mul(h, add(set(-1.0 / 2.0), mul(h, sub(set(1.0 / 24.0), mul(h, set(1.0 / 720.0)))))));
-        const __m256d sinc = mul(
-            set(0.5),
-            add(set(1.0), mul(h, add(set(-1.0 / 6.0),
-                                     mul(h, sub(set(1.0 / 120.0), mul(h, set(1.0 / 5040.0))))))));
-        const __m256d dx = mul(sinc, vx), dy = mul(sinc, vy), dz = mul(sinc, vz);
-        const __m256d bx = ld(qx), by = ld(qy), bz = ld(qz), bw = ld(qw);
-        const __m256d x = sub(add(mul(dw, bx), mul(dy, bz)), sub(mul(dz, by), mul(dx, bw)));
-        const __m256d y = add(add(mul(dw, by), mul(dy, bw)), sub(mul(dz, bx), mul(dx, bz)));
-        const __m256d z = add(sub(mul(dw, bz), mul(dy, bx)), add(mul(dz, bw), mul(dx, by)));
-        const __m256d w = sub(sub(mul(dw, bw), mul(dy, by)), add(mul(dz, bz), mul(dx, bx)));
-        const __m256d scale =
-            sub(set(1.5), mul(set(0.5), add(add(mul(x, x), mul(z, z)), add(mul(y, y), mul(w, w)))));
-        _mm256_storeu_pd(qx, mul(scale, x));
-        _mm256_storeu_pd(qy, mul(scale, y));
-        _mm256_storeu_pd(qz, mul(scale, z));
-        _mm256_storeu_pd(qw, mul(scale, w));
+        const V4 one(1.0), sinc = series_half_sinc(h, one);
+        const Product<V4> p(series_cos(h, one), sinc * vx, sinc * vy, sinc * vz, V4::load(qx),
+                            V4::load(qy), V4::load(qz), V4::load(qw));
+        const V4 scale = V4(1.5) - V4(0.5) * p.squared_norm();
+        (scale * p.x).store(qx);
+        (scale * p.y).store(qy);
+        (scale * p.z).store(qz);
+        (scale * p.w).store(qw);
         return true;
     }
     // turn_lanes() with the four lanes in one register each (the compiler left
     // the divisions one at a time).
     void turn_avx2() {
-        const auto ld = [](const double* p) { return _mm256_loadu_pd(p); };
-        const auto mul = [](__m256d p, __m256d q) { return _mm256_mul_pd(p, q); };
-        const auto add = [](__m256d p, __m256d q) { return _mm256_add_pd(p, q); };
-        const auto sub = [](__m256d p, __m256d q) { return _mm256_sub_pd(p, q); };
-        const auto div = [](__m256d p, __m256d q) { return _mm256_div_pd(p, q); };
-        const __m256d vx = ld(ax), vy = ld(ay), vz = ld(az);
-        const __m256d a = _mm256_sqrt_pd(add(add(mul(vx, vx), mul(vy, vy)), mul(vz, vz)));
+        const V4 vx = V4::load(ax), vy = V4::load(ay), vz = V4::load(az);
+        const __m256d a = _mm256_sqrt_pd((vx * vx + vy * vy + vz * vz).v);
         const __m256d turns = _mm256_cmp_pd(a, _mm256_setzero_pd(), _CMP_GT_OQ);
-        const __m256d inv = _mm256_blendv_pd(_mm256_set1_pd(1.0), a, turns);
+        const V4 inv = _mm256_blendv_pd(_mm256_set1_pd(1.0), a, turns);
         alignas(32) double half[4], sn[4], cs[4];
-        _mm256_store_pd(half, mul(_mm256_set1_pd(0.5), a));
+        _mm256_store_pd(half, _mm256_mul_pd(_mm256_set1_pd(0.5), a));
         for (int k = 0; k < 4; ++k)
             ::sincos(half[k], &sn[k], &cs[k]);
-        const __m256d s = _mm256_load_pd(sn), dw = _mm256_load_pd(cs);
-        const __m256d dx = mul(s, div(vx, inv)), dy = mul(s, div(vy, inv)),
-                      dz = mul(s, div(vz, inv));
-        const __m256d bx = ld(qx), by = ld(qy), bz = ld(qz), bw = ld(qw);
-        const __m256d x = sub(add(mul(dw, bx), mul(dy, bz)), sub(mul(dz, by), mul(dx, bw)));
-        const __m256d y = add(add(mul(dw, by), mul(dy, bw)), sub(mul(dz, bx), mul(dx, bz)));
-        const __m256d z = add(sub(mul(dw, bz), mul(dy, bx)), add(mul(dz, bw), mul(dx, by)));
-        const __m256d w = sub(sub(mul(dw, bw), mul(dy, by)), add(mul(dz, bz), mul(dx, bx)));
-        const __m256d n = _mm256_sqrt_pd(add(add(mul(x, x), mul(z, z)), add(mul(y, y), mul(w, w))));
-        _mm256_storeu_pd(qx, _mm256_blendv_pd(bx, div(x, n), turns));
-        _mm256_storeu_pd(qy, _mm256_blendv_pd(by, div(y, n), turns));
-        _mm256_storeu_pd(qz, _mm256_blendv_pd(bz, div(z, n), turns));
-        _mm256_storeu_pd(qw, _mm256_blendv_pd(bw, div(w, n), turns));
+        const V4 s = _mm256_load_pd(sn);
+        const V4 bx = V4::load(qx), by = V4::load(qy), bz = V4::load(qz), bw = V4::load(qw);
+        const Product<V4> p(_mm256_load_pd(cs), s * (vx / inv), s * (vy / inv), s * (vz / inv), bx,
+                            by, bz, bw);
+        const V4 n = _mm256_sqrt_pd(p.squared_norm().v);
+        _mm256_storeu_pd(qx, _mm256_blendv_pd(bx.v, (p.x / n).v, turns));
+        _mm256_storeu_pd(qy, _mm256_blendv_pd(by.v, (p.y / n).v, turns));
+        _mm256_storeu_pd(qz, _mm256_blendv_pd(bz.v, (p.z / n).v, turns));
+        _mm256_storeu_pd(qw, _mm256_blendv_pd(bw.v, (p.w / n).v, turns));
     }
 #endif
 };
