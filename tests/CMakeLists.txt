@@ -9,7 +9,7 @@ set(ABRADE_TEST_ENV "OMP_NUM_THREADS=1")
 # abrade_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, its
 # tests registered with ctest under the label, run from the repository root.
 function(abrade_test name label)
-  cmake_parse_arguments(T "" "TIMEOUT;COST" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE abrade_options GTest::gtest_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
@@ -19,13 +19,8 @@ function(abrade_test name label)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  # COST: ctest -j starts the costliest tests first, so a long one does not run
-  # alone at the end (on a clean clone ctest has no timings of its own yet).
-  if(NOT T_COST)
-    set(T_COST 0)
-  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES LABELS ${label} TIMEOUT ${T_TIMEOUT} COST ${T_COST}
+                       PROPERTIES LABELS ${label} TIMEOUT ${T_TIMEOUT}
                                   ENVIRONMENT ${ABRADE_TEST_ENV}
                        DISCOVERY_TIMEOUT 60)
 endfunction()
