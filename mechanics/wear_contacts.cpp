@@ -112,6 +112,9 @@ void WearContacts::find_candidates(const ElementState& s, const CohesiveBeams* b
     for (size_t c = 0; c < m; ++c)
         cand_of[static_cast<size_t>(cand_[c])] = static_cast<Index>(c);
     cand_pair_.resize(m);
+    cand_j_.resize(m);
+    for (size_t c = 0; c < m; ++c)
+        cand_j_[c] = list_.index[cand_[c]];
     pair_.resize(m);
     term_.assign(m, 0);
     normal_term_.resize(m);
@@ -216,94 +219,104 @@ enum Term : unsigned char { kNormal = 1, kTangential = 2, kAdhesion = 4, kMoment
 } // namespace
 
 // Inlined into the force loop: a call per element cost 30 % of the kernel.
-[[gnu::always_inline]] inline void WearContacts::pair_terms(const ElementState& s, Index i,
-                                                            const std::vector<unsigned char>& third,
-                                                            const CohesiveBeams* beams) {
-    const Index first = cand_upper_[static_cast<size_t>(i)],
-                last = cand_offset_[static_cast<size_t>(i) + 1];
-    for (Index c = first; c < last; ++c)
-        term_[static_cast<size_t>(c)] = 0;
-    if (removed(s.fixed[i])) return;
+[[gnu::always_inline]] inline unsigned char
+WearContacts::pair_terms(const ElementState& s, Index i, Index c,
+                         const std::vector<unsigned char>& third, const CohesiveBeams* beams,
+                         PairTerms& t) {
     const NormalSpringDashpot& normal = laws_.normal;
     const Adhesion* adhesion = laws_.adhesion ? &*laws_.adhesion : nullptr;
     const PairFriction* history = laws_.pair_friction ? &*laws_.pair_friction : nullptr;
-    const PairContact& pair = *laws_.pairs;
-    const double k = normal.stiffness;
-    const double ri = radius_[i];
+    const auto e = static_cast<size_t>(c);
+    const Index p = cand_[e];
+    const Index j = cand_j_[e];
+    const double reach = contact_reach(i, j, p, beams);
+    if (reach < 0 || removed(s.fixed[j])) return 0;
+    const double ri = radius_[i], rj = radius_[j];
     // Adhesion reaches range * R_eff past touching; without it nothing does.
     const double range = adhesion ? adhesion->range : 0.0;
-    for (Index c = first; c < last; ++c) {
-        const auto e = static_cast<size_t>(c);
-        const Index p = cand_[e];
-        const Index j = list_.index[p];
-        const double reach = contact_reach(i, j, p, beams);
-        if (reach < 0 || removed(s.fixed[j])) continue;
-        const double rj = radius_[j];
-        const Vec3 d = s.x[j] - s.x[i];
-        const double dist = d.norm();
-        const PairConstants& q = pair_[e];
-        const double r_eff = q.r_eff;
-        if (dist - (ri + rj) >= range * r_eff) {
-            if (history) shear_[static_cast<size_t>(p)].setZero(); // apart: the spring lets go
-            continue;
-        }
-        const double gap = dist - reach;
-        const bool sticky = adhesion && (third[i] || third[j]);
-        if (gap >= 0 && history) shear_[static_cast<size_t>(p)].setZero();
-        if (gap >= 0 && !(sticky && gap < range * r_eff)) continue;
-        const Vec3 nij = d / dist; // from i to j
-        unsigned char terms = 0;
-        if (gap < 0) {
-            const double vn = (s.v[j] - s.v[i]).dot(nij); // > 0 separating
-            const double fn = normal.force_damped(gap, q.damping, vn);
-            normal_term_[e] = fn * nij;
-            terms |= kNormal;
-            if (history) {
-                // The contact point splits the centre distance as the radii do (arms
-                // dist R / (R_i + R_j), which add up to dist, so the pair's torques
-                // keep the angular momentum); its velocity on j against that on i, in
-                // the tangent plane.
-                const double arm = dist / (ri + rj);
-                const Vec3 vc =
-                    (s.v[j] - s.v[i]) - ((arm * ri) * s.w[i] + (arm * rj) * s.w[j]).cross(nij);
-                const Vec3 vt = vc - vc.dot(nij) * nij;
-                Vec3& stretch = shear_[static_cast<size_t>(p)];
-                stretch -= stretch.dot(nij) * nij;
-                stretch += dt_ * vt;
-                const double kt = history->stiffness, ct = q.damping_t;
-                Vec3 ft = kt * stretch + ct * vt;
-                const double limit =
-                    (third[i] || third[j] ? history->mu_third : history->mu_grain) * fn;
-                const double size2 = ft.squaredNorm();
-                if (size2 > limit * limit) {
-                    ft *= limit / std::sqrt(size2);
-                    stretch = (ft - ct * vt) / kt; // slipping: what the limit leaves
-                }
-                // One force term for both (a new law: no earlier sums to match).
-                normal_term_[e] -= ft;
-                moment_term_[e] = arm * nij.cross(ft); // times R: each element's torque
-                terms |= kMoment;
-            } else if (third[i] || third[j]) {
-                // Low friction between elements where a third-body element takes part.
-                const Vec3 vt = (s.v[j] - s.v[i]) - vn * nij;
-                const double vt_norm = vt.norm();
-                if (vt_norm > 0) {
-                    tangential_term_[e] = pair.friction(fn, vt, vt_norm);
-                    terms |= kTangential;
-                }
+    const Vec3 d = s.x[j] - s.x[i];
+    const double dist = d.norm();
+    const PairConstants& q = pair_[e];
+    const double r_eff = q.r_eff;
+    if (dist - (ri + rj) >= range * r_eff) {
+        if (history) shear_[static_cast<size_t>(p)].setZero(); // apart: the spring lets go
+        return 0;
+    }
+    const double gap = dist - reach;
+    const bool sticky = adhesion && (third[i] || third[j]);
+    if (gap >= 0 && history) shear_[static_cast<size_t>(p)].setZero();
+    if (gap >= 0 && !(sticky && gap < range * r_eff)) return 0;
+    const Vec3 nij = d / dist; // from i to j
+    unsigned char terms = 0;
+    if (gap < 0) {
+        const double vn = (s.v[j] - s.v[i]).dot(nij); // > 0 separating
+        const double fn = normal.force_damped(gap, q.damping, vn);
+        t.normal = fn * nij;
+        terms |= kNormal;
+        if (history) {
+            // The contact point splits the centre distance as the radii do (arms
+            // dist R / (R_i + R_j), which add up to dist, so the pair's torques
+            // keep the angular momentum); its velocity on j against that on i, in
+            // the tangent plane.
+            const double arm = dist / (ri + rj);
+            const Vec3 vc =
+                (s.v[j] - s.v[i]) - ((arm * ri) * s.w[i] + (arm * rj) * s.w[j]).cross(nij);
+            const Vec3 vt = vc - vc.dot(nij) * nij;
+            Vec3& stretch = shear_[static_cast<size_t>(p)];
+            stretch -= stretch.dot(nij) * nij;
+            stretch += dt_ * vt;
+            const double kt = history->stiffness, ct = q.damping_t;
+            Vec3 ft = kt * stretch + ct * vt;
+            const double limit =
+                (third[i] || third[j] ? history->mu_third : history->mu_grain) * fn;
+            const double size2 = ft.squaredNorm();
+            if (size2 > limit * limit) {
+                ft *= limit / std::sqrt(size2);
+                stretch = (ft - ct * vt) / kt; // slipping: what the limit leaves
+            }
+            // One force term for both (a new law: no earlier sums to match).
+            t.normal -= ft;
+            t.moment = arm * nij.cross(ft); // times R: each element's torque
+            terms |= kMoment;
+        } else if (third[i] || third[j]) {
+            // Low friction between elements where a third-body element takes part.
+            const Vec3 vt = (s.v[j] - s.v[i]) - vn * nij;
+            const double vt_norm = vt.norm();
+            if (vt_norm > 0) {
+                t.tangential = laws_.pairs->friction(fn, vt, vt_norm);
+                terms |= kTangential;
             }
         }
-        if (sticky && gap < range * r_eff) {
-            adhesion_term_[e] = adhesion->gamma * k * r_eff * nij;
-            terms |= kAdhesion;
-        }
-        term_[e] = terms;
     }
+    if (sticky && gap < range * r_eff) {
+        t.adhesion = adhesion->gamma * normal.stiffness * r_eff * nij;
+        terms |= kAdhesion;
+    }
+    return terms;
 }
 
-[[gnu::always_inline]] inline Vec3 WearContacts::force_on(const ElementState& s, Index i,
-                                                          const std::vector<unsigned char>& third,
-                                                          Vec3& torque) {
+namespace {
+/// A pair's terms added to its lower element (sign 1: f -= fn n_ij ...) or to its
+/// upper one (the exact negations), in the order the sums have always taken them.
+template <bool Lower>
+[[gnu::always_inline]] inline void add_terms(unsigned char terms, const Vec3& normal,
+                                             const Vec3& tangential, const Vec3& adhesion,
+                                             const Vec3& moment, double r, Vec3& f, Vec3& torque) {
+    if constexpr (Lower) {
+        if (terms & kNormal) f -= normal;
+        if (terms & kTangential) f += tangential;
+        if (terms & kAdhesion) f += adhesion;
+    } else {
+        if (terms & kNormal) f += normal;
+        if (terms & kTangential) f -= tangential;
+        if (terms & kAdhesion) f -= adhesion;
+    }
+    if (terms & kMoment) torque += r * moment;
+}
+} // namespace
+
+[[gnu::always_inline]] inline Vec3
+WearContacts::plane_force(const ElementState& s, Index i, const std::vector<unsigned char>& third) {
     const NormalSpringDashpot& normal = laws_.normal;
     const Adhesion* adhesion = laws_.adhesion ? &*laws_.adhesion : nullptr;
     const double k = normal.stiffness;
@@ -311,42 +324,98 @@ enum Term : unsigned char { kNormal = 1, kTangential = 2, kAdhesion = 4, kMoment
     const double ri = radius_[i];
     plane_fn_[i] = 0.0;
     plane_fp_[i] = 0.0;
-    if (removed(s.fixed[i])) return f;
-    if (laws_.plane)
-        for (const Workpiece& w : laws_.plane->planes) {
-            const double gap = w.gap(s.x[i], ri);
-            const double fn = gap < 0 ? normal.force(gap, s.mass[i], s.v[i].dot(w.normal)) : 0.0;
-            if (adhesion && third[i] && gap < adhesion->range * ri)
-                f -= (adhesion->gamma_plane * k * ri) * w.normal;
-            f += fn * w.normal;
-            plane_fn_[i] += fn;
-            if (friction_on_ && laws_.friction && fn > 0) {
-                f += laws_.friction->force(fn, third[i], w);
-                plane_fp_[i] += laws_.friction->coefficient(third[i], w) * fn * w.speed;
-            }
+    if (removed(s.fixed[i]) || !laws_.plane) return f;
+    for (const Workpiece& w : laws_.plane->planes) {
+        const double gap = w.gap(s.x[i], ri);
+        const double fn = gap < 0 ? normal.force(gap, s.mass[i], s.v[i].dot(w.normal)) : 0.0;
+        if (adhesion && third[i] && gap < adhesion->range * ri)
+            f -= (adhesion->gamma_plane * k * ri) * w.normal;
+        f += fn * w.normal;
+        plane_fn_[i] += fn;
+        if (friction_on_ && laws_.friction && fn > 0) {
+            f += laws_.friction->force(fn, third[i], w);
+            plane_fp_[i] += laws_.friction->coefficient(third[i], w) * fn * w.speed;
         }
-    if (!pairs_) return f;
-    // Each pair's terms in row order, as the lower element's or negated: the same
-    // sums as evaluating the pair here.
-    const Index upper = cand_upper_[static_cast<size_t>(i)];
-    for (Index c = cand_offset_[static_cast<size_t>(i)];
-         c < cand_offset_[static_cast<size_t>(i) + 1]; ++c) {
-        const bool lower = c >= upper;
-        const auto e = static_cast<size_t>(cand_pair_[static_cast<size_t>(c)]);
-        const unsigned char terms = term_[e];
-        if (!terms) continue;
-        if (lower) {
-            if (terms & kNormal) f -= normal_term_[e];
-            if (terms & kTangential) f += tangential_term_[e];
-            if (terms & kAdhesion) f += adhesion_term_[e];
-        } else {
-            if (terms & kNormal) f += normal_term_[e];
-            if (terms & kTangential) f -= tangential_term_[e];
-            if (terms & kAdhesion) f -= adhesion_term_[e];
-        }
-        if (terms & kMoment) torque += ri * moment_term_[e];
     }
     return f;
+}
+
+void WearContacts::first_pass(const ElementState& s, Index a, Index b,
+                              const std::vector<unsigned char>& third, const CohesiveBeams* beams) {
+    for (Index i = a; i < b; ++i)
+        fc_[i] = plane_force(s, i, third);
+    if (!pairs_) return;
+    PairTerms t;
+    for (Index i = a; i < b; ++i) {
+        const auto row = static_cast<size_t>(i);
+        const bool gone = removed(s.fixed[i]);
+        for (Index c = cand_offset_[row + 1] - 1; c >= cand_upper_[row]; --c) {
+            const auto e = static_cast<size_t>(c);
+            if (cand_j_[e] < b) break; // the rest stays in this range
+            term_[e] = gone ? 0 : pair_terms(s, i, c, third, beams, t);
+            if (!term_[e]) continue;
+            if (term_[e] & kNormal) normal_term_[e] = t.normal;
+            if (term_[e] & kTangential) tangential_term_[e] = t.tangential;
+            if (term_[e] & kAdhesion) adhesion_term_[e] = t.adhesion;
+            if (term_[e] & kMoment) moment_term_[e] = t.moment;
+        }
+    }
+}
+
+void WearContacts::second_pass(ElementState& s, Index a, Index b,
+                               const std::vector<unsigned char>& third,
+                               const CohesiveBeams* beams) {
+    const Vec3 none = Vec3::Zero();
+    Vec3 no_torque = Vec3::Zero();
+    const bool torques = laws_.pair_friction.has_value();
+    if (pairs_)
+        // First the pairs from earlier ranges (each row's lowest entries), from the
+        // buffers.
+        for (Index j = a; j < b; ++j) {
+            const auto row = static_cast<size_t>(j);
+            if (removed(s.fixed[j])) continue;
+            Vec3& torque = torques ? s.torque[j] : no_torque;
+            for (Index c = cand_offset_[row]; c < cand_upper_[row]; ++c) {
+                if (cand_j_[static_cast<size_t>(c)] >= a) break;
+                const auto e = static_cast<size_t>(cand_pair_[static_cast<size_t>(c)]);
+                const unsigned char terms = term_[e];
+                if (!terms) continue;
+                add_terms<false>(
+                    terms, normal_term_[e], terms & kTangential ? tangential_term_[e] : none,
+                    terms & kAdhesion ? adhesion_term_[e] : none,
+                    terms & kMoment ? moment_term_[e] : none, radius_[j], fc_[j], torque);
+            }
+        }
+    PairTerms t;
+    for (Index i = a; i < b; ++i) {
+        const auto row = static_cast<size_t>(i);
+        if (pairs_ && !removed(s.fixed[i])) {
+            Vec3& ti = torques ? s.torque[i] : no_torque;
+            const double ri = radius_[i];
+            for (Index c = cand_upper_[row]; c < cand_offset_[row + 1]; ++c) {
+                const auto e = static_cast<size_t>(c);
+                const Index j = cand_j_[e];
+                if (j >= b) { // evaluated in the first pass
+                    const unsigned char terms = term_[e];
+                    if (terms)
+                        add_terms<true>(terms, normal_term_[e],
+                                        terms & kTangential ? tangential_term_[e] : none,
+                                        terms & kAdhesion ? adhesion_term_[e] : none,
+                                        terms & kMoment ? moment_term_[e] : none, ri, fc_[i], ti);
+                    continue;
+                }
+                const unsigned char terms = pair_terms(s, i, c, third, beams, t);
+                if (!terms) continue;
+                add_terms<true>(terms, t.normal, t.tangential, t.adhesion, t.moment, ri, fc_[i],
+                                ti);
+                Vec3& tj = torques ? s.torque[j] : no_torque;
+                add_terms<false>(terms, t.normal, t.tangential, t.adhesion, t.moment, radius_[j],
+                                 fc_[j], tj);
+            }
+        }
+        // Every term of element i is in: the lower ones came before.
+        s.f[i] += fc_[i];
+    }
 }
 
 void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>& third,
@@ -361,6 +430,7 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
             find_candidates(s, beams);
     };
     refresh();
+    fc_.resize(static_cast<size_t>(n));
     worst_.assign(static_cast<size_t>(threads), 0.0);
     check_time_.assign(static_cast<size_t>(threads), 0.0);
     // The cost of an element: its list row and the plane.
@@ -373,7 +443,6 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
     // outside and the forces computed in a second region. (Two regions every call
     // cost a tenth of this kernel on two threads.)
     const auto first = [&](int t) { return core::split_at(n, shares_.before(t), cost); };
-    const bool torques = laws_.pair_friction.has_value();
     bool stale = false;
     const auto pass = [&](bool check) {
 #pragma omp parallel num_threads(threads)
@@ -394,27 +463,17 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
             if (check && past_half_skin(*std::max_element(worst_.begin(), worst_.end()))) {
                 if (me == 0) stale = true;
             } else {
-                if (pairs_) {
-                    for (int t = me; t < threads; t += nt) {
-                        const double start = omp_get_wtime();
-                        const Index last = first(t + 1);
-                        for (Index i = first(t); i < last; ++i)
-                            pair_terms(s, i, third, beams);
-                        check_time_[static_cast<size_t>(t)] += omp_get_wtime() - start;
-                    }
+                for (int t = me; t < threads; t += nt) {
+                    const double start = omp_get_wtime();
+                    first_pass(s, first(t), first(t + 1), third, beams);
+                    check_time_[static_cast<size_t>(t)] += omp_get_wtime() - start;
+                }
+                if (pairs_ && threads > 1) {
 #pragma omp barrier
                 }
                 for (int t = me; t < threads; t += nt) {
                     const double start = omp_get_wtime();
-                    const Index last = first(t + 1);
-                    if (torques)
-                        for (Index i = first(t); i < last; ++i)
-                            s.f[i] += force_on(s, i, third, s.torque[i]);
-                    else
-                        for (Index i = first(t); i < last; ++i) {
-                            Vec3 none = Vec3::Zero();
-                            s.f[i] += force_on(s, i, third, none);
-                        }
+                    second_pass(s, first(t), first(t + 1), third, beams);
                     shares_.record(t,
                                    check_time_[static_cast<size_t>(t)] + omp_get_wtime() - start);
                 }

@@ -2,11 +2,15 @@
 // Contacts of the wear scene: every element against the workpiece planes,
 // and element pairs not joined by an intact beam, found by a neighbour list
 // rebuilt only when some element has moved more than half the skin. Each pair is
-// evaluated once, by its lower element, into a per-pair buffer; then each element
-// gathers its pairs' terms over its own full neighbour row (fixed order: the
-// result does not depend on the thread count). A pair's terms on its upper element
-// are the exact negations of those on the lower, so this sums, bit for bit, what
-// evaluating each pair from both sides did.
+// evaluated once, by its lower element, and added straight to both elements, as
+// LAMMPS's half lists do: taken in increasing lower element, every element receives
+// its terms in its own sorted row's order, so each sum is the one a gather over the
+// row makes (fixed order: the result does not depend on the thread count). A pair
+// whose two elements belong to different threads' ranges is evaluated by the lower
+// one's thread before the others start, into a per-pair buffer; the upper one's
+// thread adds it first. A pair's terms on its upper element are the exact negations
+// of those on the lower, so this sums, bit for bit, what evaluating each pair from
+// both sides did.
 #include "core/incidence.hpp"
 #include "core/neighbour_grid.hpp"
 #include "core/state_io.hpp"
@@ -93,13 +97,27 @@ class WearContacts final : public core::StateOwner {
     /// stored energy, and must not kick the pair apart when the beam goes.
     double contact_reach(Index i, Index j, Index p, const CohesiveBeams* beams) const;
     void rebuild(const std::vector<Vec3>& x, const CohesiveBeams* beams);
-    /// Plane forces on element i and its pairs' terms gathered (sets plane_fn_[i]);
-    /// torque: the pairs' torques are added to it (pair friction only).
-    Vec3 force_on(const ElementState& s, Index i, const std::vector<unsigned char>& third,
-                  Vec3& torque);
-    /// Evaluates the pairs of element i with its higher neighbours into the buffers.
-    void pair_terms(const ElementState& s, Index i, const std::vector<unsigned char>& third,
-                    const CohesiveBeams* beams);
+    /// A pair's terms on its lower element: fn n_ij (with pair friction, fn n_ij - F_t),
+    /// the kinetic friction, the adhesion pull, and the arm over R times n_ij x F_t
+    /// (times R, each element's torque); which are present: bits kNormal...
+    struct PairTerms {
+        Vec3 normal = Vec3::Zero(), tangential = Vec3::Zero(), adhesion = Vec3::Zero(),
+             moment = Vec3::Zero();
+    };
+    /// Plane forces on element i (sets plane_fn_[i] and plane_fp_[i]).
+    Vec3 plane_force(const ElementState& s, Index i, const std::vector<unsigned char>& third);
+    /// Evaluates the pair of lower candidate c of element i (advancing its friction
+    /// spring) into t; returns which terms are present.
+    unsigned char pair_terms(const ElementState& s, Index i, Index c,
+                             const std::vector<unsigned char>& third, const CohesiveBeams* beams,
+                             PairTerms& t);
+    /// The kernel's two passes over elements [a, b): the plane forces, and the pairs
+    /// whose upper element lies past b into the buffers; then every pair's terms added
+    /// in each element's row order, from the buffers for pairs crossing a or b.
+    void first_pass(const ElementState& s, Index a, Index b,
+                    const std::vector<unsigned char>& third, const CohesiveBeams* beams);
+    void second_pass(ElementState& s, Index a, Index b, const std::vector<unsigned char>& third,
+                     const CohesiveBeams* beams);
     /// Where each pair's buffers sit and where its friction history goes after a
     /// rebuild (from the rows' order), for the list just built.
     void index_pairs(const core::NeighbourList& old, std::vector<Vec3> old_shear);
@@ -128,16 +146,18 @@ class WearContacts final : public core::StateOwner {
     /// slot holds the pair's terms; and at a lower element's candidate the pair's
     /// constants: R_eff, reduced mass, and the dashpots 2 zeta sqrt(k m).
     std::vector<Index> cand_pair_;
+    std::vector<Index> cand_j_; ///< per candidate, the other element of its pair
     struct PairConstants {
         double r_eff, mass, damping, damping_t;
     };
     std::vector<PairConstants> pair_;
-    /// Per candidate of a pair's lower element, the pair's terms on that element: which
-    /// are present (bits kNormal...), fn n_ij (with pair friction, fn n_ij - F_t), the
-    /// kinetic friction, the adhesion pull, and the arm over R times n_ij x F_t (times
-    /// R, each element's torque). Allocated for the laws the scene has.
+    /// Per candidate of a pair's lower element, the pair's terms (PairTerms) for the
+    /// pairs that cross from one thread's elements to another's. Allocated for the laws
+    /// the scene has.
     std::vector<unsigned char> term_;
     std::vector<Vec3> normal_term_, tangential_term_, adhesion_term_, moment_term_;
+    /// Per element, the contact force summed so far in this call.
+    std::vector<Vec3> fc_;
     std::vector<Vec3> shear_; ///< pair friction's spring stretch per pair (m)
     double dt_ = 0.0;
     std::vector<Vec3> x_at_build_;
