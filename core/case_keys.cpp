@@ -248,6 +248,10 @@ std::vector<KeySpec> make_keys() {
     range(add("workpiece.poisson", T::Real, "-", "0.3",
               "The workpiece's Poisson's ratio, for the Hertz figure."),
           0.0, 0.5);
+    add("workpiece.melting_temperature", T::Real, "degC", "1421.0",
+        "The workpiece's melting point, above which the interface cannot run (effect "
+        "interface_limit). Default: AISI D2 tool steel, the paper's tribometer pin, "
+        "1,421 C (AZoM's D2 data sheet).");
     add("workpiece.sliding_direction", T::RealList, "-", "[1.0, 0.0, 0.0]",
         "Direction the workpiece slides in, [x, y, 0] in its plane z = 0 (normalised); "
         "friction acts along it.");

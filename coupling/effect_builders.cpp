@@ -152,6 +152,9 @@ void build_friction_heating(Scene& s) {
     s.mech->track_friction_work();
     s.heat->add_source(std::move(f));
 }
+void build_interface_limit(Scene& s) {
+    s.heat->set_interface_limit(s.c.real("workpiece.melting_temperature") + kZeroCelsius);
+}
 void build_contact_conduction(Scene& s) {
     s.heat->contact_conduction = true;
     if (s.c.string("contact.conduction_radius") == "hertz")

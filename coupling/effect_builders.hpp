@@ -22,6 +22,7 @@ void build_flux(Scene& s);
 void build_convection(Scene& s);
 void build_contact_flux(Scene& s);
 void build_friction_heating(Scene& s);
+void build_interface_limit(Scene& s);
 void build_contact_conduction(Scene& s);
 void build_temperature_stiffness(Scene& s);
 void build_temperature_strength(Scene& s);

@@ -226,6 +226,17 @@ std::vector<Effect> make_registry() {
          "each element's power of the interval",
          true,
          build_friction_heating});
+    add({"interface_limit",
+         "the grain-workpiece interface runs no hotter than the workpiece's melting point: "
+         "friction heat that would take a touching element past workpiece.melting_temperature "
+         "goes into the workpiece instead (counted)",
+         "coupling",
+         {{"friction_heating", "it bounds the friction's heat"}},
+         {},
+         {"workpiece.melting_temperature"},
+         "the heat passed to the workpiece",
+         false,
+         build_interface_limit});
     add({"melting",
          "at each coupling boundary, a grain element past material.melting_temperature "
          "leaves the body as third body (its beams break), and a third-body element past it "

@@ -217,7 +217,27 @@ void HeatStage::set_friction_work(const std::vector<double>& work, double t) {
     std::vector<unsigned char> conducts(work.size(), 0);
     for (Index e = 0; e < network_->size(); ++e)
         conducts[e] = work[e] > 0 && network_->connected(e) ? 1 : 0;
-    network_->source<thermal::FrictionHeating>()->update(work, t - solver_->time(), conducts);
+    thermal::FrictionHeating& f = *network_->source<thermal::FrictionHeating>();
+    const double interval = t - solver_->time();
+    if (!std::isfinite(interface_limit_) || !(interval > 0)) {
+        f.update(work, interval, conducts);
+        return;
+    }
+    // The interface cannot run hotter than the workpiece's melting point: each
+    // touching element takes at most the power that brings it there by the interval's
+    // end, to first order: C (T_lim - T) / dt less what reaches it otherwise now
+    // (conduction, convection, other sources; the rate with no friction heat).
+    const std::vector<double>& temp = temperatures();
+    const auto n = static_cast<size_t>(network_->size());
+    f.power.assign(n, 0.0);
+    std::vector<double> rate(n), cap(n, 0.0);
+    network_->rhs(temp.data(), rate.data());
+    for (size_t e = 0; e < n; ++e)
+        if (work[e] > 0) {
+            const double c = network_->capacity(static_cast<Index>(e), temp[e]);
+            cap[e] = c * ((interface_limit_ - temp[e]) / interval - rate[e]);
+        }
+    f.update(work, interval, conducts, &cap);
 }
 
 void HeatStage::set_contacts(const std::vector<thermal::ThermalNetwork::ContactPair>& pairs) {
@@ -281,6 +301,7 @@ void HeatStage::add_measures(nlohmann::json& m, const core::Body& body,
     if (const auto* s = network_->source<thermal::FrictionHeating>()) {
         m["friction_heat_J"] = s->heat;
         m["friction_heat_dropped_J"] = s->dropped;
+        if (std::isfinite(interface_limit_)) m["friction_heat_to_workpiece_J"] = s->to_workpiece;
     }
     // What an explicit scheme would need: its stability limit at the start.
     const std::vector<double> t0(temp.size(), initial_);
@@ -295,6 +316,8 @@ void HeatStage::save(core::StateWriter& out) const {
         out.reals("friction_power", s->power);
         out.real("friction_heat", s->heat);
         out.real("friction_heat_dropped", s->dropped);
+        if (std::isfinite(interface_limit_))
+            out.real("friction_heat_to_workpiece", s->to_workpiece);
     }
     out.real("time", solver_->time());
     out.real("energy_in", energy_in_);
@@ -323,6 +346,8 @@ void HeatStage::restore(const core::StateReader& in) {
         s->power = in.reals("friction_power");
         s->heat = in.real("friction_heat");
         s->dropped = in.real("friction_heat_dropped");
+        if (std::isfinite(interface_limit_))
+            s->to_workpiece = in.real("friction_heat_to_workpiece");
     }
     // CVODE restarts its BDF history at every coupling boundary anyway, so a
     // checkpoint taken there restarts it identically from the temperatures.

@@ -57,6 +57,9 @@ class HeatStage final : public core::StateOwner {
     /// that ends at t, before advance(t) takes the temperatures over it.
     bool friction_heating() const;
     void set_friction_work(const std::vector<double>& work, double t);
+    /// Effect interface_limit: no touching element is heated past this (K), the
+    /// workpiece's melting point; set before the run.
+    void set_interface_limit(double kelvin) { interface_limit_ = kelvin; }
     /// At a coupling boundary of a scene with a third body: the peaks over the intact
     /// grain and over the third body, and the elements past the tables' last
     /// temperature (held at its properties there). fixed: the elements' held degrees
@@ -105,6 +108,7 @@ class HeatStage final : public core::StateOwner {
     double peak_grain_ = 0.0, peak_third_ = 0.0; ///< K, with track_peaks
     std::vector<unsigned char> past_tables_;     ///< ever above the last table temperature
     Index conducting_max_ = 0;
+    double interface_limit_ = kInf; ///< K, effect interface_limit
     void make_solver(std::vector<double> start, double t0);
     const char* solver_name() const { return explicit_ ? "explicit" : "cvode"; }
 };

@@ -13,6 +13,7 @@
 // without bound.
 #include "core/types.hpp"
 
+#include <algorithm>
 #include <variant>
 #include <vector>
 
@@ -52,15 +53,20 @@ struct ContactFlux : ContactPower {
 /// (|F_t| times the plane's speed, summed over the interval's steps), as a constant
 /// power. An element that cannot pass heat on (no conducting link) gives its share to
 /// the elements that can and touched during the interval, by their work; only when
-/// none can is the heat lost, and counted (dropped).
+/// none can is the heat lost, and counted (dropped). With a cap per element (effect
+/// interface_limit: the power that would bring it to the workpiece's melting point by
+/// the interval's end), an element takes at most its cap and the rest of its share
+/// goes into the workpiece (counted: to_workpiece).
 struct FrictionHeating : ContactPower {
-    double partition = 0.0; ///< 1 - R_w
-    double heat = 0.0;      ///< J given to the elements so far
-    double dropped = 0.0;   ///< J no conducting element could take
+    double partition = 0.0;    ///< 1 - R_w
+    double heat = 0.0;         ///< J given to the elements so far
+    double dropped = 0.0;      ///< J no conducting element could take
+    double to_workpiece = 0.0; ///< J the caps passed to the workpiece
     /// work: J per element over the interval; conducts: 1 where the element can pass
-    /// heat on.
+    /// heat on; cap: W per element at most (null: no cap).
     void update(const std::vector<double>& work, double interval,
-                const std::vector<unsigned char>& conducts) {
+                const std::vector<unsigned char>& conducts,
+                const std::vector<double>* cap = nullptr) {
         power.assign(work.size(), 0.0);
         if (!(interval > 0)) return;
         double total = 0.0, taking = 0.0;
@@ -76,7 +82,17 @@ struct FrictionHeating : ContactPower {
         const double scale = partition * total / (taking * interval);
         for (size_t i = 0; i < work.size(); ++i)
             if (conducts[i]) power[i] = scale * work[i];
-        heat += partition * total;
+        if (!cap) {
+            heat += partition * total;
+            return;
+        }
+        double taken = 0.0;
+        for (size_t i = 0; i < work.size(); ++i) {
+            power[i] = std::min(power[i], std::max(0.0, (*cap)[i]));
+            taken += power[i];
+        }
+        heat += taken * interval;
+        to_workpiece += partition * total - taken * interval;
     }
 };
 

@@ -96,3 +96,30 @@ TEST(PhysicalScene, ServoSettlesTheGrainWithoutItsInertia) {
     const double work = s["friction_work_J"], heat = s["friction_heat_J"];
     EXPECT_NEAR(heat, 0.52 * work, 1e-6 * 0.52 * work);
 }
+
+// interface_limit: the interface runs no hotter than the workpiece's melting point
+// (here set to 150 C, below what the scene reaches without it): the friction heat a
+// touching element cannot take goes into the workpiece, and the books still close.
+TEST(PhysicalScene, InterfaceLimitKeepsTheContactBelowTheWorkpiecesMelting) {
+    const std::string effects =
+        " --set 'effects.list=[\"beams\", \"failure\", \"plane_contact\", \"friction\", "
+        "\"pair_contact\", \"adhesion\", \"load\", \"settling\", \"conduction\", "
+        "\"contact_conduction\", \"friction_heating\", \"interface_limit\", \"melting\", "
+        "\"temperature_stiffness\", \"temperature_strength\"]'";
+    const nlohmann::json s =
+        run("physical_interface", effects + " --set workpiece.melting_temperature=150");
+    const double work = s["friction_work_J"], heat = s["friction_heat_J"];
+    const double passed = s["friction_heat_to_workpiece_J"], dropped = s["friction_heat_dropped_J"];
+    const double peak = s["peak_temperature_C"];
+    std::printf("friction work %.6g J: into the grain %.6g J, to the workpiece %.6g J (dropped "
+                "%.3g); peak %.2f C under the limit 150 C; balance %.3g\n",
+                work, heat, passed, dropped, peak, s["thermal_energy_balance_error"].get<double>());
+    EXPECT_GT(passed, 0.0);
+    EXPECT_NEAR(heat + passed + dropped, 0.52 * work, 1e-6 * 0.52 * work);
+    // The cap is a first-order prediction of each interval's end: the peak may pass
+    // the limit by what the interval's change of conduction leaves (alumina conducts
+    // less as it heats), within 5 % of the rise (measured: 2.1 K, 1.6 %).
+    EXPECT_LT(peak, 150.0 + 0.05 * (150.0 - 20.0));
+    EXPECT_GT(peak, 150.0 - 0.05 * (150.0 - 20.0));
+    EXPECT_LT(s["thermal_energy_balance_error"].get<double>(), 1e-4);
+}
