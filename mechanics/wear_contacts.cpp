@@ -121,6 +121,7 @@ void WearContacts::find_candidates(const ElementState& s, const CohesiveBeams* b
     if (!laws_.pair_friction) tangential_term_.resize(m); // the kinetic friction
     if (laws_.adhesion) adhesion_term_.resize(m);
     if (laws_.pair_friction) moment_term_.resize(m);
+    if (laws_.pair_friction) friction_pair_.resize(m);
     const double k = laws_.normal.stiffness, zeta = laws_.normal.zeta;
     for (Index i = 0; i < n; ++i)
         for (Index c = cand_offset_[static_cast<size_t>(i)];
@@ -141,6 +142,9 @@ void WearContacts::find_candidates(const ElementState& s, const CohesiveBeams* b
                               ? 2.0 * laws_.pair_friction->zeta *
                                     std::sqrt(laws_.pair_friction->stiffness * q.mass)
                               : 0.0;
+            if (laws_.pair_friction)
+                friction_pair_[cc] = {contact_reach(i, j, p, beams), 1.0 / (ri + rj), q.damping,
+                                      q.damping_t};
         }
     cand_version_ = beams ? beams->broken_version() : 0;
     cand_beams_ = beams;
@@ -225,7 +229,6 @@ WearContacts::pair_terms(const ElementState& s, Index i, Index c,
                          PairTerms& t) {
     const NormalSpringDashpot& normal = laws_.normal;
     const Adhesion* adhesion = laws_.adhesion ? &*laws_.adhesion : nullptr;
-    const PairFriction* history = laws_.pair_friction ? &*laws_.pair_friction : nullptr;
     const auto e = static_cast<size_t>(c);
     const Index p = cand_[e];
     const Index j = cand_j_[e];
@@ -238,13 +241,9 @@ WearContacts::pair_terms(const ElementState& s, Index i, Index c,
     const double dist = d.norm();
     const PairConstants& q = pair_[e];
     const double r_eff = q.r_eff;
-    if (dist - (ri + rj) >= range * r_eff) {
-        if (history) shear_[static_cast<size_t>(p)].setZero(); // apart: the spring lets go
-        return 0;
-    }
+    if (dist - (ri + rj) >= range * r_eff) return 0;
     const double gap = dist - reach;
     const bool sticky = adhesion && (third[i] || third[j]);
-    if (gap >= 0 && history) shear_[static_cast<size_t>(p)].setZero();
     if (gap >= 0 && !(sticky && gap < range * r_eff)) return 0;
     const Vec3 nij = d / dist; // from i to j
     unsigned char terms = 0;
@@ -253,32 +252,7 @@ WearContacts::pair_terms(const ElementState& s, Index i, Index c,
         const double fn = normal.force_damped(gap, q.damping, vn);
         t.normal = fn * nij;
         terms |= kNormal;
-        if (history) {
-            // The contact point splits the centre distance as the radii do (arms
-            // dist R / (R_i + R_j), which add up to dist, so the pair's torques
-            // keep the angular momentum); its velocity on j against that on i, in
-            // the tangent plane.
-            const double arm = dist / (ri + rj);
-            const Vec3 vc =
-                (s.v[j] - s.v[i]) - ((arm * ri) * s.w[i] + (arm * rj) * s.w[j]).cross(nij);
-            const Vec3 vt = vc - vc.dot(nij) * nij;
-            Vec3& stretch = shear_[static_cast<size_t>(p)];
-            stretch -= stretch.dot(nij) * nij;
-            stretch += dt_ * vt;
-            const double kt = history->stiffness, ct = q.damping_t;
-            Vec3 ft = kt * stretch + ct * vt;
-            const double limit =
-                (third[i] || third[j] ? history->mu_third : history->mu_grain) * fn;
-            const double size2 = ft.squaredNorm();
-            if (size2 > limit * limit) {
-                ft *= limit / std::sqrt(size2);
-                stretch = (ft - ct * vt) / kt; // slipping: what the limit leaves
-            }
-            // One force term for both (a new law: no earlier sums to match).
-            t.normal -= ft;
-            t.moment = arm * nij.cross(ft); // times R: each element's torque
-            terms |= kMoment;
-        } else if (third[i] || third[j]) {
+        if (third[i] || third[j]) {
             // Low friction between elements where a third-body element takes part.
             const Vec3 vt = (s.v[j] - s.v[i]) - vn * nij;
             const double vt_norm = vt.norm();
@@ -293,6 +267,63 @@ WearContacts::pair_terms(const ElementState& s, Index i, Index c,
         terms |= kAdhesion;
     }
     return terms;
+}
+
+template <class Emit>
+[[gnu::always_inline]] inline void
+WearContacts::friction_pairs(const ElementState& s, Index i, Index c0, Index c1,
+                             const std::vector<unsigned char>& third, Emit&& emit) {
+    const PairFriction& law = *laws_.pair_friction;
+    const Adhesion* adhesion = laws_.adhesion ? &*laws_.adhesion : nullptr;
+    const FrictionRow row{s.x[i],
+                          s.v[i],
+                          s.w[i],
+                          radius_[i],
+                          laws_.normal.stiffness,
+                          law.stiffness,
+                          1.0 / law.stiffness,
+                          dt_};
+    FrictionLanes lanes;
+    Index cand[4];
+    FrictionOut out;
+    PairTerms t;
+    const auto flush = [&] {
+        friction_block(row, lanes, s.x.data(), s.v.data(), s.w.data(), radius_.data(), out);
+        for (int k = 0; k < lanes.count; ++k) {
+            const auto e = static_cast<size_t>(cand[k]);
+            const Index j = lanes.j[k];
+            unsigned char terms = 0;
+            if (out.touching & (1u << k)) {
+                t.normal = Vec3(out.normal[0][k], out.normal[1][k], out.normal[2][k]);
+                t.moment = Vec3(out.moment[0][k], out.moment[1][k], out.moment[2][k]);
+                terms = kNormal | kMoment;
+            }
+            if (adhesion && (third[i] || third[j])) {
+                // The pull of a sticky pair, touching or within its range.
+                const double r_eff = pair_[e].r_eff, reach = adhesion->range * r_eff;
+                if (out.dist[k] - (radius_[i] + radius_[j]) < reach && out.gap[k] < reach) {
+                    const Vec3 nij(out.n[0][k], out.n[1][k], out.n[2][k]);
+                    t.adhesion = adhesion->gamma * laws_.normal.stiffness * r_eff * nij;
+                    terms |= kAdhesion;
+                }
+            }
+            emit(cand[k], terms, t);
+        }
+        lanes.count = 0;
+    };
+    for (Index c = c0; c < c1; ++c) {
+        const auto e = static_cast<size_t>(c);
+        const Index j = cand_j_[e];
+        if (removed(s.fixed[j])) continue;
+        const int k = lanes.count++;
+        cand[k] = c;
+        lanes.j[k] = j;
+        lanes.pair[k] = &friction_pair_[e];
+        lanes.mu[k] = third[i] || third[j] ? law.mu_third : law.mu_grain;
+        lanes.stretch[k] = &shear_[static_cast<size_t>(cand_[e])];
+        if (lanes.count == 4) flush();
+    }
+    if (lanes.count) flush();
 }
 
 namespace {
@@ -346,18 +377,31 @@ void WearContacts::first_pass(const ElementState& s, Index a, Index b,
         fc_[i] = plane_force(s, i, third);
     if (!pairs_) return;
     PairTerms t;
+    const auto keep = [&](Index c, unsigned char terms, const PairTerms& pt) {
+        const auto e = static_cast<size_t>(c);
+        term_[e] = terms;
+        if (terms & kNormal) normal_term_[e] = pt.normal;
+        if (terms & kTangential) tangential_term_[e] = pt.tangential;
+        if (terms & kAdhesion) adhesion_term_[e] = pt.adhesion;
+        if (terms & kMoment) moment_term_[e] = pt.moment;
+    };
     for (Index i = a; i < b; ++i) {
         const auto row = static_cast<size_t>(i);
         const bool gone = removed(s.fixed[i]);
-        for (Index c = cand_offset_[row + 1] - 1; c >= cand_upper_[row]; --c) {
-            const auto e = static_cast<size_t>(c);
-            if (cand_j_[e] < b) break; // the rest stays in this range
-            term_[e] = gone ? 0 : pair_terms(s, i, c, third, beams, t);
-            if (!term_[e]) continue;
-            if (term_[e] & kNormal) normal_term_[e] = t.normal;
-            if (term_[e] & kTangential) tangential_term_[e] = t.tangential;
-            if (term_[e] & kAdhesion) adhesion_term_[e] = t.adhesion;
-            if (term_[e] & kMoment) moment_term_[e] = t.moment;
+        // The row's pairs into later ranges: its last candidates.
+        Index cross = cand_offset_[row + 1];
+        while (cross > cand_upper_[row] && cand_j_[static_cast<size_t>(cross) - 1] >= b)
+            --cross;
+        for (Index c = cross; c < cand_offset_[row + 1]; ++c)
+            term_[static_cast<size_t>(c)] = 0;
+        if (gone) continue;
+        if (laws_.pair_friction) {
+            friction_pairs(s, i, cross, cand_offset_[row + 1], third, keep);
+            continue;
+        }
+        for (Index c = cross; c < cand_offset_[row + 1]; ++c) {
+            const unsigned char terms = pair_terms(s, i, c, third, beams, t);
+            if (terms) keep(c, terms, t);
         }
     }
 }
@@ -389,7 +433,30 @@ void WearContacts::second_pass(ElementState& s, Index a, Index b,
     PairTerms t;
     for (Index i = a; i < b; ++i) {
         const auto row = static_cast<size_t>(i);
-        if (pairs_ && !removed(s.fixed[i])) {
+        if (pairs_ && !removed(s.fixed[i]) && laws_.pair_friction) {
+            Vec3& ti = s.torque[i];
+            const double ri = radius_[i];
+            Index cross = cand_upper_[row];
+            while (cross < cand_offset_[row + 1] && cand_j_[static_cast<size_t>(cross)] < b)
+                ++cross;
+            friction_pairs(s, i, cand_upper_[row], cross, third,
+                           [&](Index c, unsigned char terms, const PairTerms& pt) {
+                               if (!terms) return;
+                               const Index j = cand_j_[static_cast<size_t>(c)];
+                               add_terms<true>(terms, pt.normal, none, pt.adhesion, pt.moment, ri,
+                                               fc_[i], ti);
+                               add_terms<false>(terms, pt.normal, none, pt.adhesion, pt.moment,
+                                                radius_[j], fc_[j], s.torque[j]);
+                           });
+            for (Index c = cross; c < cand_offset_[row + 1]; ++c) {
+                const auto e = static_cast<size_t>(c);
+                const unsigned char terms = term_[e];
+                if (terms)
+                    add_terms<true>(terms, normal_term_[e], none,
+                                    terms & kAdhesion ? adhesion_term_[e] : none, moment_term_[e],
+                                    ri, fc_[i], ti);
+            }
+        } else if (pairs_ && !removed(s.fixed[i])) {
             Vec3& ti = torques ? s.torque[i] : no_torque;
             const double ri = radius_[i];
             for (Index c = cand_upper_[row]; c < cand_offset_[row + 1]; ++c) {

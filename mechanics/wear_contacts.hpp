@@ -17,6 +17,7 @@
 #include "core/thread_shares.hpp"
 #include "mechanics/cohesive_beams.hpp"
 #include "mechanics/contact_laws.hpp"
+#include "mechanics/pair_friction_kernel.hpp"
 
 #include <vector>
 
@@ -151,6 +152,14 @@ class WearContacts final : public core::StateOwner {
         double r_eff, mass, damping, damping_t;
     };
     std::vector<PairConstants> pair_;
+    /// With pair friction, per lower candidate the law's constants (friction_block).
+    std::vector<FrictionPair> friction_pair_;
+    /// Pair friction on row i's candidates [c0, c1), four at a time; emit(c, terms,
+    /// t) for each pair whose other element is still in the scene, in candidate
+    /// order.
+    template <class Emit>
+    void friction_pairs(const ElementState& s, Index i, Index c0, Index c1,
+                        const std::vector<unsigned char>& third, Emit&& emit);
     /// Per candidate of a pair's lower element, the pair's terms (PairTerms) for the
     /// pairs that cross from one thread's elements to another's. Allocated for the laws
     /// the scene has.

@@ -1,0 +1,261 @@
+#pragma once
+// Pair friction's law (contact_laws.hpp: normal spring-dashpot, tangential spring
+// with history, Coulomb limit, torques) on up to four pairs of one lower element at
+// once. The scalar lane is the reference; with AVX2 the four lanes run in vector
+// registers, lane by lane the scalar operations in the same order (no fused
+// multiply-adds: the build sets -ffp-contract=off), so both give the same bits
+// (test PairFriction.FourAtATimeMatchesOneAtATimeBitForBit). Every pair friction
+// force goes through this one function, in either pass of the contact kernel, so
+// the result does not depend on which pairs share a block or on the thread count.
+// The law's divisions are multiplications by reciprocals kept per pair, and one
+// division per pair (1 / distance) remains.
+#include "core/types.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#if defined(__AVX2__)
+#include "mechanics/beam_kernel_avx2.hpp"
+#endif
+
+namespace abrade::mechanics {
+
+/// A pair's constants, kept per lower candidate from one list (and break) to the
+/// next.
+struct FrictionPair {
+    double reach;     ///< centre distance at which the pair touches (m)
+    double inv_rsum;  ///< 1 / (R_i + R_j)
+    double damping;   ///< normal dashpot 2 zeta sqrt(k m)
+    double damping_t; ///< tangential dashpot 2 zeta sqrt(k_t m)
+};
+
+/// The lower element of a block of pairs and the law's constants.
+struct FrictionRow {
+    Vec3 x, v, w;
+    double r;      ///< its radius
+    double kn, kt; ///< normal and tangential stiffness
+    double inv_kt; ///< 1 / kt
+    double dt;     ///< the step the history advances by
+};
+
+/// One block's inputs, lane k for k < count: the other element j[k], its pair's
+/// constants pair[k], the friction coefficient mu[k] and the pair's spring
+/// stretch[k] (advanced in place).
+struct FrictionLanes {
+    int count = 0;
+    Index j[4] = {0, 0, 0, 0};
+    const FrictionPair* pair[4] = {nullptr, nullptr, nullptr, nullptr};
+    double mu[4] = {0, 0, 0, 0};
+    Vec3* stretch[4] = {nullptr, nullptr, nullptr, nullptr};
+};
+
+/// Per lane (structure of arrays): the term on the lower element, fn n - F_t (it
+/// takes minus, j plus), the moment arm/R times n x F_t (each element's torque is
+/// its radius times it), the unit normal from i to j, the gap and the distance;
+/// touching: bit k set when lane k overlaps (gap < 0).
+struct FrictionOut {
+    alignas(32) double normal[3][4];
+    alignas(32) double moment[3][4];
+    alignas(32) double n[3][4];
+    alignas(32) double gap[4];
+    alignas(32) double dist[4];
+    unsigned touching = 0;
+};
+
+/// The law on one pair (lane k of out). The stretch is set back to zero when the
+/// pair does not overlap.
+inline void friction_lane(const FrictionRow& r, const Vec3& xj, const Vec3& vj, const Vec3& wj,
+                          double rj, const FrictionPair& q, double mu, Vec3& stretch,
+                          FrictionOut& out, int k) {
+    const double dx = xj[0] - r.x[0], dy = xj[1] - r.x[1], dz = xj[2] - r.x[2];
+    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double inv = 1.0 / dist;
+    const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+    const double gap = dist - q.reach;
+    const double dvx = vj[0] - r.v[0], dvy = vj[1] - r.v[1], dvz = vj[2] - r.v[2];
+    const double vn = dvx * nx + dvy * ny + dvz * nz; // > 0 separating
+    const double push = -(r.kn * gap) - q.damping * vn;
+    const double fn = push > 0 ? push : 0.0; // as the vector max(push, 0) reads
+
+    // The contact point splits the distance as the radii do.
+    const double a = dist * q.inv_rsum;
+    const double ai = a * r.r, aj = a * rj;
+    const double ux = ai * r.w[0] + aj * wj[0], uy = ai * r.w[1] + aj * wj[1],
+                 uz = ai * r.w[2] + aj * wj[2];
+    const double vcx = dvx - (uy * nz - uz * ny), vcy = dvy - (uz * nx - ux * nz),
+                 vcz = dvz - (ux * ny - uy * nx);
+    const double vcn = vcx * nx + vcy * ny + vcz * nz;
+    const double vtx = vcx - vcn * nx, vty = vcy - vcn * ny, vtz = vcz - vcn * nz;
+    const double sn = stretch[0] * nx + stretch[1] * ny + stretch[2] * nz;
+    double sx = stretch[0] - sn * nx + r.dt * vtx, sy = stretch[1] - sn * ny + r.dt * vty,
+           sz = stretch[2] - sn * nz + r.dt * vtz;
+    const double ct = q.damping_t;
+    double fx = r.kt * sx + ct * vtx, fy = r.kt * sy + ct * vty, fz = r.kt * sz + ct * vtz;
+    const double size2 = fx * fx + fy * fy + fz * fz;
+    const double limit = mu * fn;
+    if (size2 > limit * limit) { // slipping: the spring keeps what the limit leaves
+        const double scale = limit / std::sqrt(size2);
+        fx *= scale, fy *= scale, fz *= scale;
+        sx = (fx - ct * vtx) * r.inv_kt, sy = (fy - ct * vty) * r.inv_kt,
+        sz = (fz - ct * vtz) * r.inv_kt;
+    }
+    const bool touching = gap < 0;
+    stretch = touching ? Vec3(sx, sy, sz) : Vec3::Zero();
+    out.normal[0][k] = fn * nx - fx, out.normal[1][k] = fn * ny - fy,
+    out.normal[2][k] = fn * nz - fz;
+    out.moment[0][k] = a * (ny * fz - nz * fy), out.moment[1][k] = a * (nz * fx - nx * fz),
+    out.moment[2][k] = a * (nx * fy - ny * fx);
+    out.n[0][k] = nx, out.n[1][k] = ny, out.n[2][k] = nz;
+    out.gap[k] = gap;
+    out.dist[k] = dist;
+    if (touching) out.touching |= 1u << k;
+}
+
+/// One lane at a time (the reference, and the portable build's path).
+inline void friction_block_scalar(const FrictionRow& r, const FrictionLanes& l, const Vec3* x,
+                                  const Vec3* v, const Vec3* w, const double* radius,
+                                  FrictionOut& out) {
+    out.touching = 0;
+    for (int k = 0; k < l.count; ++k) {
+        const Index j = l.j[k];
+        friction_lane(r, x[j], v[j], w[j], radius[j], *l.pair[k], l.mu[k], *l.stretch[k], out, k);
+    }
+}
+
+#if defined(__AVX2__)
+namespace avx2 {
+/// x, y, z of a Vec3 (and a fourth lane that is not used), without reading past
+/// it. (Masked loads and stores are slow on some cores.)
+inline __m256d load3(const double* p) {
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_load_sd(p + 2), 1);
+}
+inline void store3(double* p, __m256d a) {
+    _mm_storeu_pd(p, _mm256_castpd256_pd128(a));
+    _mm_store_sd(p + 2, _mm256_extractf128_pd(a, 1));
+}
+/// Four rows [x y z _] as the vectors of their x, y and z.
+inline V3 columns(__m256d r0, __m256d r1, __m256d r2, __m256d r3) {
+    const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1),
+                  t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+    return {_mm256_permute2f128_pd(t0, t2, 0x20), _mm256_permute2f128_pd(t1, t3, 0x20),
+            _mm256_permute2f128_pd(t0, t2, 0x31)};
+}
+inline V3 broadcast(const Vec3& a) {
+    return {_mm256_set1_pd(a[0]), _mm256_set1_pd(a[1]), _mm256_set1_pd(a[2])};
+}
+} // namespace avx2
+
+/// Four lanes in vector registers (lanes past count repeat lane 0 and are not
+/// stored).
+[[gnu::always_inline]] inline void friction_block_avx2(const FrictionRow& r, const FrictionLanes& l,
+                                                       const Vec3* x, const Vec3* v, const Vec3* w,
+                                                       const double* radius, FrictionOut& out) {
+    using namespace avx2;
+    Index j[4];
+    const FrictionPair* q[4];
+    Vec3* s[4];
+    for (int k = 0; k < 4; ++k) {
+        const int from = k < l.count ? k : 0;
+        j[k] = l.j[from];
+        q[k] = l.pair[from];
+        s[k] = l.stretch[from];
+    }
+    const auto column = [&](const Vec3* a) {
+        return columns(load3(a[j[0]].data()), load3(a[j[1]].data()), load3(a[j[2]].data()),
+                       load3(a[j[3]].data()));
+    };
+    const V3 xi = broadcast(r.x), vi = broadcast(r.v), wi = broadcast(r.w);
+    const V3 xj = column(x), vj = column(v), wj = column(w);
+    const __m256d rj = _mm256_set_pd(radius[j[3]], radius[j[2]], radius[j[1]], radius[j[0]]);
+    // The four pairs' constants, transposed.
+    const __m256d p0 = _mm256_loadu_pd(&q[0]->reach), p1 = _mm256_loadu_pd(&q[1]->reach),
+                  p2 = _mm256_loadu_pd(&q[2]->reach), p3 = _mm256_loadu_pd(&q[3]->reach);
+    const __m256d t0 = _mm256_unpacklo_pd(p0, p1), t1 = _mm256_unpackhi_pd(p0, p1),
+                  t2 = _mm256_unpacklo_pd(p2, p3), t3 = _mm256_unpackhi_pd(p2, p3);
+    const __m256d reach = _mm256_permute2f128_pd(t0, t2, 0x20),
+                  inv_rsum = _mm256_permute2f128_pd(t1, t3, 0x20),
+                  damping = _mm256_permute2f128_pd(t0, t2, 0x31),
+                  ct = _mm256_permute2f128_pd(t1, t3, 0x31);
+    const V3 st =
+        columns(load3(s[0]->data()), load3(s[1]->data()), load3(s[2]->data()), load3(s[3]->data()));
+    const __m256d mu = _mm256_set_pd(l.mu[l.count > 3 ? 3 : 0], l.mu[l.count > 2 ? 2 : 0],
+                                     l.mu[l.count > 1 ? 1 : 0], l.mu[0]);
+
+    const V3 d = {sub(xj.x, xi.x), sub(xj.y, xi.y), sub(xj.z, xi.z)};
+    const __m256d dist = _mm256_sqrt_pd(dot(d, d));
+    const __m256d inv = div(_mm256_set1_pd(1.0), dist);
+    const V3 n = {mul(d.x, inv), mul(d.y, inv), mul(d.z, inv)};
+    const __m256d gap = sub(dist, reach);
+    const V3 dv = {sub(vj.x, vi.x), sub(vj.y, vi.y), sub(vj.z, vi.z)};
+    const __m256d vn = dot(dv, n);
+    const __m256d fn = _mm256_max_pd(sub(neg(mul(_mm256_set1_pd(r.kn), gap)), mul(damping, vn)),
+                                     _mm256_setzero_pd());
+    const __m256d a = mul(dist, inv_rsum);
+    const __m256d ai = mul(a, _mm256_set1_pd(r.r)), aj = mul(a, rj);
+    const V3 u = {add(mul(ai, wi.x), mul(aj, wj.x)), add(mul(ai, wi.y), mul(aj, wj.y)),
+                  add(mul(ai, wi.z), mul(aj, wj.z))};
+    const V3 c = cross(u, n);
+    const V3 vc = {sub(dv.x, c.x), sub(dv.y, c.y), sub(dv.z, c.z)};
+    const __m256d vcn = dot(vc, n);
+    const V3 vt = {sub(vc.x, mul(vcn, n.x)), sub(vc.y, mul(vcn, n.y)), sub(vc.z, mul(vcn, n.z))};
+    const __m256d sn = dot(st, n);
+    const __m256d dt = _mm256_set1_pd(r.dt), kt = _mm256_set1_pd(r.kt);
+    V3 sv = {add(sub(st.x, mul(sn, n.x)), mul(dt, vt.x)),
+             add(sub(st.y, mul(sn, n.y)), mul(dt, vt.y)),
+             add(sub(st.z, mul(sn, n.z)), mul(dt, vt.z))};
+    V3 f = {add(mul(kt, sv.x), mul(ct, vt.x)), add(mul(kt, sv.y), mul(ct, vt.y)),
+            add(mul(kt, sv.z), mul(ct, vt.z))};
+    const __m256d size2 = dot(f, f);
+    const __m256d limit = mul(mu, fn);
+    const __m256d slip = _mm256_cmp_pd(size2, mul(limit, limit), _CMP_GT_OQ);
+    if (_mm256_movemask_pd(slip)) {
+        const __m256d scale = div(limit, _mm256_sqrt_pd(size2));
+        const V3 fs = {mul(f.x, scale), mul(f.y, scale), mul(f.z, scale)};
+        const __m256d inv_kt = _mm256_set1_pd(r.inv_kt);
+        const V3 ss = {mul(sub(fs.x, mul(ct, vt.x)), inv_kt), mul(sub(fs.y, mul(ct, vt.y)), inv_kt),
+                       mul(sub(fs.z, mul(ct, vt.z)), inv_kt)};
+        f = {_mm256_blendv_pd(f.x, fs.x, slip), _mm256_blendv_pd(f.y, fs.y, slip),
+             _mm256_blendv_pd(f.z, fs.z, slip)};
+        sv = {_mm256_blendv_pd(sv.x, ss.x, slip), _mm256_blendv_pd(sv.y, ss.y, slip),
+              _mm256_blendv_pd(sv.z, ss.z, slip)};
+    }
+    const __m256d touching = _mm256_cmp_pd(gap, _mm256_setzero_pd(), _CMP_LT_OQ);
+    sv = {_mm256_and_pd(sv.x, touching), _mm256_and_pd(sv.y, touching),
+          _mm256_and_pd(sv.z, touching)};
+    _mm256_store_pd(out.normal[0], sub(mul(fn, n.x), f.x));
+    _mm256_store_pd(out.normal[1], sub(mul(fn, n.y), f.y));
+    _mm256_store_pd(out.normal[2], sub(mul(fn, n.z), f.z));
+    const V3 m = cross(n, f);
+    _mm256_store_pd(out.moment[0], mul(a, m.x));
+    _mm256_store_pd(out.moment[1], mul(a, m.y));
+    _mm256_store_pd(out.moment[2], mul(a, m.z));
+    _mm256_store_pd(out.n[0], n.x);
+    _mm256_store_pd(out.n[1], n.y);
+    _mm256_store_pd(out.n[2], n.z);
+    _mm256_store_pd(out.gap, gap);
+    _mm256_store_pd(out.dist, dist);
+    out.touching = static_cast<unsigned>(_mm256_movemask_pd(touching)) & ((1u << l.count) - 1u);
+    // The stretches back, row by row, the lanes in use only.
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d u0 = _mm256_unpacklo_pd(sv.x, sv.y), u1 = _mm256_unpackhi_pd(sv.x, sv.y),
+                  u2 = _mm256_unpacklo_pd(sv.z, zero), u3 = _mm256_unpackhi_pd(sv.z, zero);
+    const __m256d rows[4] = {
+        _mm256_permute2f128_pd(u0, u2, 0x20), _mm256_permute2f128_pd(u1, u3, 0x20),
+        _mm256_permute2f128_pd(u0, u2, 0x31), _mm256_permute2f128_pd(u1, u3, 0x31)};
+    for (int k = 0; k < l.count; ++k)
+        store3(s[k]->data(), rows[k]);
+}
+#endif
+
+/// The block the fastest way this build has.
+[[gnu::always_inline]] inline void friction_block(const FrictionRow& r, const FrictionLanes& l,
+                                                  const Vec3* x, const Vec3* v, const Vec3* w,
+                                                  const double* radius, FrictionOut& out) {
+#if defined(__AVX2__)
+    friction_block_avx2(r, l, x, v, w, radius, out);
+#else
+    friction_block_scalar(r, l, x, v, w, radius, out);
+#endif
+}
+
+} // namespace abrade::mechanics
