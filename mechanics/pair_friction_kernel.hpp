@@ -93,13 +93,15 @@ inline void friction_lane(const FrictionRow& r, const Vec3& xj, const Vec3& vj, 
     double fx = r.kt * sx + ct * vtx, fy = r.kt * sy + ct * vty, fz = r.kt * sz + ct * vtz;
     const double size2 = fx * fx + fy * fy + fz * fz;
     const double limit = mu * fn;
-    if (size2 > limit * limit) { // slipping: the spring keeps what the limit leaves
+    const bool touching = gap < 0;
+    // Slipping (only a touching pair: the others' spring lets go): the spring keeps
+    // what the limit leaves.
+    if (touching && size2 > limit * limit) {
         const double scale = limit / std::sqrt(size2);
         fx *= scale, fy *= scale, fz *= scale;
         sx = (fx - ct * vtx) * r.inv_kt, sy = (fy - ct * vty) * r.inv_kt,
         sz = (fz - ct * vtz) * r.inv_kt;
     }
-    const bool touching = gap < 0;
     stretch = touching ? Vec3(sx, sy, sz) : Vec3::Zero();
     out.normal[0][k] = fn * nx - fx, out.normal[1][k] = fn * ny - fy,
     out.normal[2][k] = fn * nz - fz;
@@ -207,7 +209,9 @@ inline V3 broadcast(const Vec3& a) {
             add(mul(kt, sv.z), mul(ct, vt.z))};
     const __m256d size2 = dot(f, f);
     const __m256d limit = mul(mu, fn);
-    const __m256d slip = _mm256_cmp_pd(size2, mul(limit, limit), _CMP_GT_OQ);
+    const __m256d touching = _mm256_cmp_pd(gap, _mm256_setzero_pd(), _CMP_LT_OQ);
+    const __m256d slip =
+        _mm256_and_pd(touching, _mm256_cmp_pd(size2, mul(limit, limit), _CMP_GT_OQ));
     if (_mm256_movemask_pd(slip)) {
         const __m256d scale = div(limit, _mm256_sqrt_pd(size2));
         const V3 fs = {mul(f.x, scale), mul(f.y, scale), mul(f.z, scale)};
@@ -219,7 +223,6 @@ inline V3 broadcast(const Vec3& a) {
         sv = {_mm256_blendv_pd(sv.x, ss.x, slip), _mm256_blendv_pd(sv.y, ss.y, slip),
               _mm256_blendv_pd(sv.z, ss.z, slip)};
     }
-    const __m256d touching = _mm256_cmp_pd(gap, _mm256_setzero_pd(), _CMP_LT_OQ);
     sv = {_mm256_and_pd(sv.x, touching), _mm256_and_pd(sv.y, touching),
           _mm256_and_pd(sv.z, touching)};
     _mm256_store_pd(out.normal[0], sub(mul(fn, n.x), f.x));
