@@ -130,6 +130,11 @@ double MechanicsStage::out_of_balance() const {
     return reaction > 0 ? worst / (reaction / static_cast<double>(held)) : kInf;
 }
 
+const std::vector<Index>& MechanicsStage::kernel_ranges() {
+    ranges_ = beams ? beams->element_ranges() : contacts->element_ranges();
+    return ranges_;
+}
+
 const mechanics::Integrator& MechanicsStage::integrator() {
     if (!integrator_ || !integrator_->fits(s, dt))
         integrator_.emplace(s, IntegratorSettings{dt, 0.0, rotation_});
@@ -227,9 +232,9 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
         for (Index i = 0; i < s.size(); ++i)
             load[i] = ramp * full[i];
         descent_before(third);
-        verlet.kick_drift(s, &load);
+        verlet.kick_drift(s, &load, &kernel_ranges());
         forces(third, false, true);
-        verlet.kick(s);
+        verlet.kick(s, &kernel_ranges());
         descent_after(k);
         if (tear_off) tear_off();
         if (k % p.check_interval != 0) continue;
@@ -307,10 +312,10 @@ void MechanicsStage::step(long step, double t, const std::vector<unsigned char>&
         v.apply(s, t - 0.5 * dt);
     update_load(t);
     descent_before(third);
-    verlet.kick_drift(s, &load);
+    verlet.kick_drift(s, &load, &kernel_ranges());
     forces(third, rest_tolerance_ > 0 && step % rest_interval_ == 0, true);
     if (step == inject_nan_step_) s.f[s.size() / 2].x() = std::numeric_limits<double>::quiet_NaN();
-    verlet.kick(s);
+    verlet.kick(s, &kernel_ranges());
     descent_after(step);
     if (settled_) {
         double f = 0.0;

@@ -122,6 +122,11 @@ class MechanicsStage final : public core::StateOwner {
     /// The integrator for dt and these masses (made again when dt changes).
     const mechanics::Integrator& integrator();
     std::optional<mechanics::Integrator> integrator_;
+    /// The element split of the step's main force kernel (the beams', else the
+    /// contacts'), which the integrator follows so each core updates the elements
+    /// its caches hold (a fresh split every call: the kernels move theirs).
+    const std::vector<Index>& kernel_ranges();
+    std::vector<Index> ranges_;
     /// Largest force on a free degree of freedom over the mean reaction of the held
     /// elements and load of the loaded ones.
     double out_of_balance() const;

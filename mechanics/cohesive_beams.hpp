@@ -160,6 +160,10 @@ class CohesiveBeams final : public core::StateOwner {
     Vec3 moment_on_first(Index k) const { return load_[k].mi; }
     Vec3 moment_on_second(Index k) const { return load_[k].mj; }
 
+    /// Where each thread's elements begin in the kernel's split, and the element
+    /// count last (threads + 1 entries; empty before the first call).
+    std::vector<Index> element_ranges() const;
+
   private:
     /// What the force kernel reads of a beam, in one 64-byte line: the ends, the
     /// rest length, the axial, bending and torsional stiffness factors (E A, 2 E I,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #if defined(__AVX2__)
 #include <immintrin.h>
 #endif
@@ -212,45 +214,70 @@ Quat rotated(const Vec3& angle, const Quat& q, Rotation rotation) {
     return Quat(four.qw[0], four.qx[0], four.qy[0], four.qz[0]);
 }
 
-void Integrator::kick_drift(ElementState& s, const std::vector<Vec3>* load) const {
-    const double dt = settings_.dt;
-    const Index n = s.size();
-    const Index blocks = (n + 3) / 4;
+namespace {
+/// Runs body(a, b) over [0, n) split as ranges says (each start taken down to a
+/// multiple of `align`), else in even static parts.
+template <class Body>
+void over_ranges(Index n, const std::vector<Index>* ranges, Index align, Body body) {
+    const int threads = omp_get_max_threads();
+    if (!ranges || ranges->size() != static_cast<size_t>(threads) + 1 || threads == 1) {
+        const Index parts = (n + align - 1) / align;
 #pragma omp parallel for schedule(static)
-    for (Index b = 0; b < blocks; ++b) {
-        const Index first = 4 * b, count = std::min<Index>(4, n - first);
-        FourTurns four{};
-        four.qw[0] = four.qw[1] = four.qw[2] = four.qw[3] = 1.0;
-        for (Index k = 0; k < count; ++k) {
-            const Index i = first + k;
-            half_kick(s, i);
-            double* x = s.x[i].data();
-            const double* v = s.v[i].data();
-            const double* w = s.w[i].data();
-            for (int c = 0; c < 3; ++c)
-                x[c] += dt * v[c];
-            four.ax[k] = dt * w[0];
-            four.ay[k] = dt * w[1];
-            four.az[k] = dt * w[2];
-            const Quat& q = s.q[i];
-            four.qx[k] = q.x();
-            four.qy[k] = q.y();
-            four.qz[k] = q.z();
-            four.qw[k] = q.w();
-            s.f[i] = load ? (*load)[i] : Vec3::Zero();
-            s.torque[i].setZero();
-        }
-        four.turn(settings_.rotation);
-        for (Index k = 0; k < count; ++k)
-            s.q[first + k] = Quat(four.qw[k], four.qx[k], four.qy[k], four.qz[k]);
+        for (Index b = 0; b < parts; ++b)
+            body(align * b, std::min<Index>(n, align * (b + 1)));
+        return;
+    }
+    const auto start = [&](int t) {
+        return t == 0 ? 0 : t == threads ? n : std::min(n, (*ranges)[t] / align * align);
+    };
+#pragma omp parallel num_threads(threads)
+    {
+        const int nt = omp_get_num_threads(), me = omp_get_thread_num();
+        for (int t = me; t < threads; t += nt)
+            body(start(t), std::max(start(t), start(t + 1)));
     }
 }
+} // namespace
 
-void Integrator::kick(ElementState& s) const {
-    const Index n = s.size();
-#pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i)
-        half_kick(s, i);
+void Integrator::kick_drift(ElementState& s, const std::vector<Vec3>* load,
+                            const std::vector<Index>* ranges) const {
+    const double dt = settings_.dt;
+    over_ranges(s.size(), ranges, 4, [&](Index from, Index to) {
+        for (Index first = from; first < to; first += 4) {
+            const Index count = std::min<Index>(4, to - first);
+            FourTurns four{};
+            four.qw[0] = four.qw[1] = four.qw[2] = four.qw[3] = 1.0;
+            for (Index k = 0; k < count; ++k) {
+                const Index i = first + k;
+                half_kick(s, i);
+                double* x = s.x[i].data();
+                const double* v = s.v[i].data();
+                const double* w = s.w[i].data();
+                for (int c = 0; c < 3; ++c)
+                    x[c] += dt * v[c];
+                four.ax[k] = dt * w[0];
+                four.ay[k] = dt * w[1];
+                four.az[k] = dt * w[2];
+                const Quat& q = s.q[i];
+                four.qx[k] = q.x();
+                four.qy[k] = q.y();
+                four.qz[k] = q.z();
+                four.qw[k] = q.w();
+                s.f[i] = load ? (*load)[i] : Vec3::Zero();
+                s.torque[i].setZero();
+            }
+            four.turn(settings_.rotation);
+            for (Index k = 0; k < count; ++k)
+                s.q[first + k] = Quat(four.qw[k], four.qx[k], four.qy[k], four.qz[k]);
+        }
+    });
+}
+
+void Integrator::kick(ElementState& s, const std::vector<Index>* ranges) const {
+    over_ranges(s.size(), ranges, 1, [&](Index from, Index to) {
+        for (Index i = from; i < to; ++i)
+            half_kick(s, i);
+    });
 }
 
 void clear_forces(ElementState& s) {

@@ -46,9 +46,16 @@ class Integrator {
     /// First half kick and drift: v, w by half a step; x, q by a full step. Then
     /// every force is set to load (zero when null) and every torque to zero, for the
     /// next force evaluation.
-    void kick_drift(ElementState& s, const std::vector<Vec3>* load = nullptr) const;
+    /// ranges: where each thread's elements begin (threads + 1 entries, the last the
+    /// element count), to run on the cores whose caches hold those elements from the
+    /// force kernel that split them so; null or another count: even static halves.
+    /// The split changes no result (each element's update is its own; the
+    /// orientations are turned in the same blocks of four: a range starts at a
+    /// multiple of four).
+    void kick_drift(ElementState& s, const std::vector<Vec3>* load = nullptr,
+                    const std::vector<Index>* ranges = nullptr) const;
     /// Second half kick with the new forces.
-    void kick(ElementState& s) const;
+    void kick(ElementState& s, const std::vector<Index>* ranges = nullptr) const;
 
   private:
     /// Applies damping and the fixed degrees of freedom to the half kick of element i.

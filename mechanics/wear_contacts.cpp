@@ -500,10 +500,7 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
     fc_.resize(static_cast<size_t>(n));
     worst_.assign(static_cast<size_t>(threads), 0.0);
     check_time_.assign(static_cast<size_t>(threads), 0.0);
-    // The cost of an element: its list row and the plane.
-    const auto cost = [&](Index i) {
-        return pairs_ ? static_cast<double>(list_.offset[i] + i) : static_cast<double>(i);
-    };
+    const auto cost = [&](Index i) { return row_cost(i); };
     // One parallel region: each thread checks how far its own elements moved since
     // the list was built, and, once all have (one barrier), computes their forces
     // unless some element moved past half the skin. Then, rarely, the list is rebuilt
@@ -556,6 +553,16 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
         pass(false);
     }
     shares_.update();
+}
+
+std::vector<Index> WearContacts::element_ranges() const {
+    std::vector<Index> out;
+    const auto n = static_cast<Index>(radius_.size());
+    if (fc_.size() != radius_.size() || (pairs_ && list_.offset.empty())) return out;
+    const auto cost = [&](Index i) { return row_cost(i); };
+    for (int t = 0; t <= shares_.threads(); ++t)
+        out.push_back(core::split_at(n, shares_.before(t), cost));
+    return out;
 }
 
 void WearContacts::set_thread_shares(const std::vector<double>& shares) {

@@ -73,6 +73,9 @@ class WearContacts final : public core::StateOwner {
     /// not change a bit of the forces.
     void set_thread_shares(const std::vector<double>& shares);
     const core::ThreadShares& thread_shares() const { return shares_; }
+    /// Where each thread's elements begin in the force loop's split, and the element
+    /// count last (threads + 1 entries; empty before the first call).
+    std::vector<Index> element_ranges() const;
     /// Positions at the last list rebuild; a restart rebuilds the same list from them.
     const std::vector<Vec3>& positions_at_rebuild() const { return x_at_build_; }
     void restore_list(std::vector<Vec3> x_at_build, long rebuilds, const CohesiveBeams* beams);
@@ -84,6 +87,10 @@ class WearContacts final : public core::StateOwner {
     void set_restore_beams(const CohesiveBeams* beams) { restore_beams_ = beams; }
 
   private:
+    /// The cost of elements [0, i) in the force loop: their list rows and the plane.
+    double row_cost(Index i) const {
+        return pairs_ ? static_cast<double>(list_.offset[i] + i) : static_cast<double>(i);
+    }
     /// The beam joining i and j (intact or broken), or -1.
     Index beam_between(Index i, Index j, const CohesiveBeams* beams) const;
     void maybe_rebuild(const ElementState& s, const CohesiveBeams* beams);

@@ -96,10 +96,11 @@ static void mechanical_step(benchmark::State& state, Rotation rotation) {
     const Integrator verlet(s, {0.1 * critical_time_step(s, &beams, 1e6).dt, 0.0, rotation});
     for (auto& v : s.v)
         v = Vec3(1e-4, 0, 0);
-    for (auto _ : state) {
-        verlet.kick_drift(s);
+    for (auto _ : state) { // the integrator follows the kernel's split, as a scene's step does
+        const std::vector<Index> ranges = beams.element_ranges();
+        verlet.kick_drift(s, nullptr, &ranges);
         beams.add_forces(s);
-        verlet.kick(s);
+        verlet.kick(s, &ranges);
     }
     const double steps = static_cast<double>(s.size()) * static_cast<double>(state.iterations());
     state.counters["threads"] = static_cast<double>(state.range(0));
@@ -165,9 +166,10 @@ static void BM_PairFrictionUnbonded(benchmark::State& state) {
     const auto touching = static_cast<double>(contacts.touching_pairs(s, nullptr).size());
     const bool whole = state.range(1) != 0;
     for (auto _ : state) {
-        if (whole) verlet.kick_drift(s);
+        const std::vector<Index> ranges = contacts.element_ranges();
+        if (whole) verlet.kick_drift(s, nullptr, &ranges);
         contacts.add_forces(s, third, nullptr);
-        if (whole) verlet.kick(s);
+        if (whole) verlet.kick(s, &ranges);
         benchmark::DoNotOptimize(s.f.data());
     }
     const double n = touching * static_cast<double>(state.iterations());

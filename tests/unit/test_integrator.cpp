@@ -3,6 +3,7 @@
 #include "mechanics/integrator.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cstdio>
 #include <cstring>
@@ -178,4 +179,43 @@ TEST(Integrator, DriftSetsTheLoad) {
         EXPECT_TRUE(same_bits(s.f[i], load[static_cast<size_t>(i)]));
         EXPECT_TRUE(s.torque[i].isZero());
     }
+}
+
+// Following a force kernel's split of the elements over threads (ranges, as a
+// scene's step passes them) changes no bit: each element's update is its own, and
+// the orientations turn in the same blocks of four (a range's start is taken down
+// to a multiple of four, which matters for the series, chosen per block). Splits
+// at 13 and at 5 / 30 fall inside blocks; one of the wrong size is ignored.
+TEST(Integrator, FollowingAKernelsSplitChangesNoBit) {
+    const Index n = 67;
+    for (const Rotation rotation : {Rotation::Exact, Rotation::Series})
+        for (const std::vector<Index>& ranges :
+             {std::vector<Index>{0, 13, n}, std::vector<Index>{0, 5, 30, n},
+              std::vector<Index>{0, n}}) {
+            std::mt19937_64 rng(5);
+            ElementState a = random_state(rng, n);
+            ElementState b = a;
+            const Integrator verlet(a, {1e-8, 0.7, rotation});
+            const int threads = ranges.size() == 2 ? 2 : static_cast<int>(ranges.size()) - 1;
+            for (int step = 0; step < 3; ++step) {
+                const std::vector<Vec3> f = a.f, torque = a.torque;
+                omp_set_num_threads(1);
+                verlet.kick_drift(a);
+                omp_set_num_threads(threads);
+                verlet.kick_drift(b, nullptr, &ranges);
+                a.f = b.f = f;
+                a.torque = b.torque = torque;
+                omp_set_num_threads(1);
+                verlet.kick(a);
+                omp_set_num_threads(threads);
+                verlet.kick(b, &ranges);
+            }
+            omp_set_num_threads(1);
+            for (Index i = 0; i < n; ++i) {
+                ASSERT_TRUE(same_bits(a.x[i], b.x[i])) << i;
+                ASSERT_TRUE(same_bits(a.v[i], b.v[i])) << i;
+                ASSERT_TRUE(same_bits(a.w[i], b.w[i])) << i;
+                ASSERT_TRUE(same_bits(a.q[i], b.q[i])) << i;
+            }
+        }
 }
