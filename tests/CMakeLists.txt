@@ -6,10 +6,13 @@ include(GoogleTest)
 # (cli_determinism, the benchmarks) set their own count.
 set(ABRADE_TEST_ENV "OMP_NUM_THREADS=1")
 
-# abrade_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, its
-# tests registered with ctest under the label, run from the repository root.
+# abrade_test(NAME LABEL SOURCES... [LIBS ...] [TIMEOUT s] [COST s]): one GoogleTest
+# executable, its tests registered with ctest under the label, run from the
+# repository root. COST (about the seconds each test takes) lets ctest start the
+# long tests first in a clean clone, which has no timings of earlier runs: the main
+# job's test, started last, had kept one core busy alone for minutes.
 function(abrade_test name label)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;COST" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE abrade_options GTest::gtest_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
@@ -19,9 +22,12 @@ function(abrade_test name label)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        PROPERTIES LABELS ${label} TIMEOUT ${T_TIMEOUT}
-                                  ENVIRONMENT ${ABRADE_TEST_ENV}
+                                  ENVIRONMENT ${ABRADE_TEST_ENV} COST ${T_COST}
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 

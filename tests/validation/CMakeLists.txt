@@ -12,7 +12,7 @@ abrade_test(validation_bridge validation SOURCES test_bridge.cpp
             LIBS nlohmann_json::nlohmann_json TIMEOUT 1200)
 add_dependencies(validation_bridge abrade)
 abrade_test(validation_main_job validation SOURCES test_main_job.cpp
-            LIBS nlohmann_json::nlohmann_json TIMEOUT 900)
+            LIBS nlohmann_json::nlohmann_json TIMEOUT 900 COST 500)
 add_dependencies(validation_main_job abrade)
 # Issue 18's mass-scaling target, two main-job runs of about 7 minutes on one thread:
 # behind the label `study`, which CI skips (README).

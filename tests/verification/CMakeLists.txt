@@ -32,6 +32,6 @@ endif()
 # sanitizers, so that build leaves them out.
 if(NOT ABRADE_SANITIZE)
   abrade_test(verification_strength verification SOURCES test_strength.cpp
-              LIBS nlohmann_json::nlohmann_json)
+              LIBS nlohmann_json::nlohmann_json COST 100)
   add_dependencies(verification_strength abrade)
 endif()
