@@ -131,7 +131,11 @@ double MechanicsStage::out_of_balance() const {
 }
 
 const std::vector<Index>& MechanicsStage::kernel_ranges() {
-    ranges_ = beams ? beams->element_ranges() : contacts->element_ranges();
+    // Refilled in place each call: no allocation in the step.
+    if (beams)
+        beams->element_ranges(ranges_);
+    else
+        contacts->element_ranges(ranges_);
     return ranges_;
 }
 

@@ -154,14 +154,13 @@ CohesiveBeams::CohesiveBeams(const core::BeamStore& beams, const core::ElementSt
     inc_ = core::build_incidence(i_, j_, elements.size());
 }
 
-std::vector<Index> CohesiveBeams::element_ranges() const {
-    std::vector<Index> out;
+void CohesiveBeams::element_ranges(std::vector<Index>& out) const {
+    out.clear();
     const Schedule& sc = schedule_;
-    if (sc.threads == 0) return out;
+    if (sc.threads == 0) return;
     for (int t = 0; t < sc.threads; ++t)
         out.push_back(sc.chunk_element[static_cast<size_t>(sc.slot_chunk[static_cast<size_t>(t)])]);
     out.push_back(sc.chunk_element.back());
-    return out;
 }
 
 void CohesiveBeams::build_schedule(int threads) {

@@ -161,8 +161,8 @@ class CohesiveBeams final : public core::StateOwner {
     Vec3 moment_on_second(Index k) const { return load_[k].mj; }
 
     /// Where each thread's elements begin in the kernel's split, and the element
-    /// count last (threads + 1 entries; empty before the first call).
-    std::vector<Index> element_ranges() const;
+    /// count last (threads + 1 entries; empty before the first call), into out.
+    void element_ranges(std::vector<Index>& out) const;
 
   private:
     /// What the force kernel reads of a beam, in one 64-byte line: the ends, the

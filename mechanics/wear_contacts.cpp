@@ -300,8 +300,9 @@ WearContacts::friction_pairs(const ElementState& s, Index i, Index c0, Index c1,
             }
             if (adhesion && (third[i] || third[j])) {
                 // The pull of a sticky pair, touching or within its range.
-                const double r_eff = pair_[e].r_eff, reach = adhesion->range * r_eff;
-                if (out.dist[k] - (radius_[i] + radius_[j]) < reach && out.gap[k] < reach) {
+                const double r_eff = pair_[e].r_eff, pull_range = adhesion->range * r_eff;
+                if (out.dist[k] - (radius_[i] + radius_[j]) < pull_range &&
+                    out.gap[k] < pull_range) {
                     const Vec3 nij(out.n[0][k], out.n[1][k], out.n[2][k]);
                     t.adhesion = adhesion->gamma * laws_.normal.stiffness * r_eff * nij;
                     terms |= kAdhesion;
@@ -555,14 +556,13 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
     shares_.update();
 }
 
-std::vector<Index> WearContacts::element_ranges() const {
-    std::vector<Index> out;
+void WearContacts::element_ranges(std::vector<Index>& out) const {
+    out.clear();
     const auto n = static_cast<Index>(radius_.size());
-    if (fc_.size() != radius_.size() || (pairs_ && list_.offset.empty())) return out;
+    if (fc_.size() != radius_.size() || (pairs_ && list_.offset.empty())) return;
     const auto cost = [&](Index i) { return row_cost(i); };
     for (int t = 0; t <= shares_.threads(); ++t)
         out.push_back(core::split_at(n, shares_.before(t), cost));
-    return out;
 }
 
 void WearContacts::set_thread_shares(const std::vector<double>& shares) {

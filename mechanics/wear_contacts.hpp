@@ -74,8 +74,8 @@ class WearContacts final : public core::StateOwner {
     void set_thread_shares(const std::vector<double>& shares);
     const core::ThreadShares& thread_shares() const { return shares_; }
     /// Where each thread's elements begin in the force loop's split, and the element
-    /// count last (threads + 1 entries; empty before the first call).
-    std::vector<Index> element_ranges() const;
+    /// count last (threads + 1 entries; empty before the first call), into out.
+    void element_ranges(std::vector<Index>& out) const;
     /// Positions at the last list rebuild; a restart rebuilds the same list from them.
     const std::vector<Vec3>& positions_at_rebuild() const { return x_at_build_; }
     void restore_list(std::vector<Vec3> x_at_build, long rebuilds, const CohesiveBeams* beams);

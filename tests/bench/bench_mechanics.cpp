@@ -96,8 +96,9 @@ static void mechanical_step(benchmark::State& state, Rotation rotation) {
     const Integrator verlet(s, {0.1 * critical_time_step(s, &beams, 1e6).dt, 0.0, rotation});
     for (auto& v : s.v)
         v = Vec3(1e-4, 0, 0);
+    std::vector<Index> ranges;
     for (auto _ : state) { // the integrator follows the kernel's split, as a scene's step does
-        const std::vector<Index> ranges = beams.element_ranges();
+        beams.element_ranges(ranges);
         verlet.kick_drift(s, nullptr, &ranges);
         beams.add_forces(s);
         verlet.kick(s, &ranges);
@@ -165,8 +166,9 @@ static void BM_PairFrictionUnbonded(benchmark::State& state) {
     contacts.add_forces(s, third, nullptr);
     const auto touching = static_cast<double>(contacts.touching_pairs(s, nullptr).size());
     const bool whole = state.range(1) != 0;
+    std::vector<Index> ranges;
     for (auto _ : state) {
-        const std::vector<Index> ranges = contacts.element_ranges();
+        contacts.element_ranges(ranges);
         if (whole) verlet.kick_drift(s, nullptr, &ranges);
         contacts.add_forces(s, third, nullptr);
         if (whole) verlet.kick(s, &ranges);
