@@ -179,6 +179,12 @@ std::vector<KeySpec> make_keys() {
               "coulomb_mohr, axial_coulomb_mohr, element_stress: m, the compressive over "
               "tensile strength (alumina about 10)."),
           1.0, kBig);
+    range(add("micro.stress_rings", T::Integer, "-", "1",
+              "element_stress: how far an element's stress is averaged: 1, over it and its "
+              "bonded neighbours; each more ring averages those means again (2 reaches the "
+              "neighbours' neighbours, about three diameters). The lattice's local "
+              "fluctuations (lateral tension under compression) shrink with the reach."),
+          1, 8);
     add("micro.failure_stress_temperatures", T::RealList, "degC", "[20.0, 650.0]",
         "temperature_strength: temperatures of the sigma_f table (increasing).");
     auto& sf = add("micro.failure_stress_values", T::RealList, "Pa", "[1e9, 1e9]",

@@ -38,7 +38,8 @@ void build_failure(Scene& s) {
     const std::string criterion = s.c.string("micro.failure_criterion");
     const double m = s.c.real("micro.compressive_ratio");
     if (criterion == "element_stress")
-        b.set_element_stress_criterion(m, core::volume_shares(s.body));
+        b.set_element_stress_criterion(m, core::volume_shares(s.body),
+                                       static_cast<int>(s.c.integer("micro.stress_rings")));
     else if (criterion != "von_mises")
         b.set_failure_criterion(criterion == "coulomb_mohr" ? FailureCriterion::CoulombMohr
                                                             : FailureCriterion::AxialCoulombMohr,

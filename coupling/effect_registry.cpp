@@ -86,7 +86,7 @@ std::vector<Effect> make_registry() {
          {{"beams", "only beams break"}},
          {},
          {"micro.failure_stress", "micro.failure_constant", "micro.failure_criterion",
-          "micro.compressive_ratio", "micro.failure_set"},
+          "micro.compressive_ratio", "micro.stress_rings", "micro.failure_set"},
          "third-body flags, intact beams per element, the wear measures",
          true,
          build_failure});

@@ -252,15 +252,18 @@ void CohesiveBeams::set_failure_criterion(FailureCriterion c, double compressive
 }
 
 void CohesiveBeams::set_element_stress_criterion(double compressive_ratio,
-                                                 std::vector<double> volumes) {
+                                                 std::vector<double> volumes, int rings) {
     if (volumes.size() + 1 != inc_.offset.size())
         throw std::invalid_argument("one volume per element, please");
+    if (rings < 1) throw std::invalid_argument("the element stress needs at least one ring");
+    rings_ = rings;
     for (const double v : volumes)
         if (!(v > 0.0)) throw std::invalid_argument("element volumes must be positive");
     element_volume_ = std::move(volumes);
     element_stress_.assign(element_volume_.size(), Sym3{});
     element_eq_.assign(element_volume_.size(), 0.0);
     neighbourhood_stress_.assign(element_volume_.size(), Sym3{});
+    if (rings_ > 1) ring_scratch_.assign(element_volume_.size(), Sym3{});
     set_failure_criterion(FailureCriterion::ElementStress, compressive_ratio);
 }
 
@@ -288,26 +291,38 @@ void CohesiveBeams::element_stresses(const ElementState& s) {
     }
     // The stress of its neighbourhood: its own and its bonded neighbours' virials,
     // weighted by volume (one element's virial swings with the force chains through
-    // it; measured: docs/validation.md).
-    std::vector<Sym3>& sm = neighbourhood_stress_;
+    // it; measured: docs/validation.md), once per ring, each ring from the last.
+    // Rings alternate between the scratch and neighbourhood_stress_, the last
+    // writing the latter.
+    const auto out = [&](int q) -> std::vector<Sym3>& {
+        return (rings_ - 1 - q) % 2 == 0 ? neighbourhood_stress_ : ring_scratch_;
+    };
+    for (int r = 0; r < rings_; ++r)
+        neighbourhood_mean(r == 0 ? element_stress_ : out(r - 1), out(r));
+#pragma omp parallel for schedule(static)
+    for (Index e = 0; e < n; ++e)
+        element_eq_[e] = coulomb_mohr_bound(neighbourhood_stress_[e], inverse_ratio_);
+}
+
+void CohesiveBeams::neighbourhood_mean(const std::vector<Sym3>& from, std::vector<Sym3>& to) const {
+    const auto n = static_cast<Index>(element_volume_.size());
 #pragma omp parallel for schedule(static)
     for (Index e = 0; e < n; ++e) {
         Sym3 t{};
         double v = element_volume_[e];
         for (size_t c = 0; c < 6; ++c)
-            t[c] = v * element_stress_[e][c];
+            t[c] = v * from[e][c];
         for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
             const Index k = inc_.beam[p];
             if (broken_[k]) continue;
             const Index o = i_[k] == e ? j_[k] : i_[k];
             for (size_t c = 0; c < 6; ++c)
-                t[c] += element_volume_[o] * element_stress_[o][c];
+                t[c] += element_volume_[o] * from[o][c];
             v += element_volume_[o];
         }
         for (double& c : t)
             c /= v;
-        sm[e] = t;
-        element_eq_[e] = coulomb_mohr_bound(t, inverse_ratio_);
+        to[e] = t;
     }
 }
 
@@ -676,18 +691,18 @@ void CohesiveBeams::restore(const core::StateReader& in) {
 }
 
 std::size_t CohesiveBeams::memory_bytes() const {
-    std::size_t n = capacity_bytes(hot_) + capacity_bytes(load_) + capacity_bytes(i_) +
-                    capacity_bytes(j_) + capacity_bytes(rb_) + capacity_bytes(e_) +
-                    capacity_bytes(nu_) + capacity_bytes(strength_) + capacity_bytes(break_time_) +
-                    capacity_bytes(sigma_vm_) + capacity_bytes(sigma_) + capacity_bytes(tau_) +
-                    capacity_bytes(sigma_eq_) + capacity_bytes(broken_) +
-                    capacity_bytes(halo_load_) + capacity_bytes(inc_.offset) +
-                    capacity_bytes(inc_.beam) + capacity_bytes(schedule_.slot_chunk) +
-                    capacity_bytes(schedule_.chunk_element) + capacity_bytes(schedule_.chunk_beam) +
-                    capacity_bytes(schedule_.compute) + capacity_bytes(schedule_.slot_halo) +
-                    capacity_bytes(schedule_.halo) + capacity_bytes(schedule_.gather) +
-                    capacity_bytes(element_volume_) + capacity_bytes(element_stress_) +
-                    capacity_bytes(element_eq_) + capacity_bytes(neighbourhood_stress_);
+    std::size_t n =
+        capacity_bytes(hot_) + capacity_bytes(load_) + capacity_bytes(i_) + capacity_bytes(j_) +
+        capacity_bytes(rb_) + capacity_bytes(e_) + capacity_bytes(nu_) + capacity_bytes(strength_) +
+        capacity_bytes(break_time_) + capacity_bytes(sigma_vm_) + capacity_bytes(sigma_) +
+        capacity_bytes(tau_) + capacity_bytes(sigma_eq_) + capacity_bytes(broken_) +
+        capacity_bytes(halo_load_) + capacity_bytes(inc_.offset) + capacity_bytes(inc_.beam) +
+        capacity_bytes(schedule_.slot_chunk) + capacity_bytes(schedule_.chunk_element) +
+        capacity_bytes(schedule_.chunk_beam) + capacity_bytes(schedule_.compute) +
+        capacity_bytes(schedule_.slot_halo) + capacity_bytes(schedule_.halo) +
+        capacity_bytes(schedule_.gather) + capacity_bytes(element_volume_) +
+        capacity_bytes(element_stress_) + capacity_bytes(element_eq_) +
+        capacity_bytes(neighbourhood_stress_) + capacity_bytes(ring_scratch_);
     for (const auto& over : over_)
         n += capacity_bytes(over);
     return n;

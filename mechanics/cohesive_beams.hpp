@@ -104,7 +104,10 @@ class CohesiveBeams final : public core::StateOwner {
     void set_failure_criterion(FailureCriterion c, double compressive_ratio);
     /// The element-stress criterion (header), with each element's share of the body's
     /// volume (the virial's V_e); the only criterion that allocates per element.
-    void set_element_stress_criterion(double compressive_ratio, std::vector<double> volumes);
+    /// `rings` volume means in turn (1: an element and its bonded neighbours; 2: theirs
+    /// again, reaching the neighbours' neighbours; ...).
+    void set_element_stress_criterion(double compressive_ratio, std::vector<double> volumes,
+                                      int rings = 1);
     /// Each element's stress tensor (xx, yy, zz, yz, xz, xy; Pa, tension > 0) of the
     /// last add_forces or update_stress, for the element-stress criterion: its own
     /// virial, and the volume mean over it and its bonded neighbours (what it reads).
@@ -233,11 +236,15 @@ class CohesiveBeams final : public core::StateOwner {
     void element_stresses(const ElementState& s);
     double element_equivalent(Index k) const;
     void find_element_overloads(const ElementState& s);
+    /// to = the volume mean of from over each element and its bonded neighbours.
+    void neighbourhood_mean(const std::vector<Sym3>& from, std::vector<Sym3>& to) const;
     std::vector<double> element_volume_; ///< only for the element-stress criterion
     std::vector<Sym3> element_stress_;
     std::vector<Sym3> neighbourhood_stress_; ///< volume mean over an element and its bonded
                                              ///< neighbours: what the criterion reads
     std::vector<double> element_eq_;         ///< sigma_1 - sigma_3 / m of that
+    int rings_ = 1;                          ///< volume means in turn
+    std::vector<Sym3> ring_scratch_;         ///< the previous ring's means, rings_ > 1
     core::Incidence inc_;
     Schedule schedule_;
     core::ThreadShares shares_;   ///< each slot's share of the beam ends

@@ -254,6 +254,39 @@ TEST(BeamClosedForm, ElementStressTellsTensionFromCompression) {
     }
 }
 
+// micro.stress_rings: a chain 0 - 1 - 2 of equal volumes, only beam 0-1 stretched (its
+// virial sigma at elements 0 and 1, none at 2). One ring averages each element over
+// itself and its bonded neighbours: 1, 2/3, 1/2 of sigma; two rings average those
+// again: 5/6, 13/18, 7/12. A beam reads the mean of its ends.
+TEST(BeamClosedForm, ElementStressRingsAverageTheNeighboursNeighbours) {
+    const double volume = 3e-17, strain = 2e-4;
+    core::ElementStore elements;
+    elements.radius = {kR, kR, kR};
+    elements.position = {Vec3::Zero(), Vec3(2 * kR, 0, 0), Vec3(4 * kR, 0, 0)};
+    core::BeamStore store;
+    store.i = {0, 1};
+    store.j = {1, 2};
+    store.length0 = {2 * kR, 2 * kR};
+    ElementState s = ElementState::at_rest(elements, 1e13);
+    s.x[0] = Vec3(-strain * 2 * kR, 0, 0);
+    const double rb = kRatio * kR, n = kE * kPi * rb * rb * strain;
+    const double sigma = n * (1 + strain) * 2 * kR / (2 * volume);
+    const std::vector<std::array<double, 2>> want = {
+        {(1 + 2.0 / 3) / 2, (2.0 / 3 + 0.5) / 2},
+        {(5.0 / 6 + 13.0 / 18) / 2, (13.0 / 18 + 7.0 / 12) / 2}};
+    for (int rings = 1; rings <= 2; ++rings) {
+        CohesiveBeams beams(store, elements, {kRatio, kE, kNu});
+        beams.set_element_stress_criterion(8.0, {volume, volume, volume}, rings);
+        beams.add_forces(s); // the loads the stresses are taken from
+        beams.update_stress(s);
+        for (size_t k = 0; k < 2; ++k)
+            expect_rel(beams.equivalent_stress()[k], want[rings - 1][k] * sigma, 1e-9);
+    }
+    CohesiveBeams beams(store, elements, {kRatio, kE, kNu});
+    EXPECT_THROW(beams.set_element_stress_criterion(8.0, {volume, volume, volume}, 0),
+                 std::invalid_argument);
+}
+
 TEST(BeamClosedForm, ObjectiveUnderLargeRigidRotation) {
     Pair p;
     const Vec3 u(1e-10, 2e-10, -1e-10), theta(1e-5, -2e-5, 3e-5);

@@ -130,3 +130,42 @@ TEST(StrengthTests, ElementStressCompressesFarAboveItsTension) {
     EXPECT_GT(compression, 5.0 * tension);
     EXPECT_LT(tension, 1e8) << "no sample is stronger than its micro strength";
 }
+
+// Two rings and m 500 (the prediction's criterion, cases/grain_calibrated_*): over three
+// packings the compressive strength is alumina's 7.9 times its flexural one (Munro 1997:
+// 3.0 GPa, 380 MPa) within 5 % (measured 7.73), so the micro strength calibrated on the
+// flexural table gives the compressive one too. Each test at 0.1 GPa: with the
+// platens' speed the motion scales with the strength, so the ratio holds at any.
+TEST(StrengthTests, TwoRingsCompressAsAluminaOverItsFlexure) {
+    const std::string es = " --set micro.failure_criterion=element_stress"
+                           " --set micro.stress_rings=2 --set micro.compressive_ratio=500"
+                           " --set micro.failure_stress=1e8";
+    auto peak = [&](const std::string& c, const std::string& name, const std::string& extra,
+                    const std::string& column, double per_newton) {
+        const fs::path out = temp_dir(name);
+        const auto r = run_abrade("run " + (source_dir() / c).string() + " -q -o " + out.string() +
+                                  es + extra);
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        const auto s = read_json(out / "summary.json");
+        return std::max(-s["measures_min"][column].get<double>(),
+                        s["measures_max"][column].get<double>()) *
+               per_newton;
+    };
+    double bend = 0, compression = 0;
+    for (const int seed : {1, 2, 3}) {
+        const std::string sd = " --set body.seed=" + std::to_string(seed);
+        bend += peak("cases/verification/strength_bend.toml", "rings_bend",
+                     sd + " --set 'condition.press.velocity=[0,0,-0.006]' --set run.t_end=20e-6",
+                     "load.force_z_sum", 3.516e9) /
+                3;
+        compression += peak("cases/verification/strength_tension.toml", "rings_compression",
+                            sd + " --set 'condition.pull.velocity=[0,0,-0.04]'"
+                                 " --set run.t_end=10e-6",
+                            "top.force_z_sum", 1 / 3.6e-9) /
+                       3;
+    }
+    std::printf("two rings, m 500, 0.1 GPa, three packings: flexural %.1f MPa, compressive "
+                "%.1f MPa: %.2f (alumina 7.9)\n",
+                bend / 1e6, compression / 1e6, compression / bend);
+    EXPECT_NEAR(compression / bend, 3.0e9 / 380e6, 0.05 * 3.0e9 / 380e6);
+}
