@@ -185,6 +185,15 @@ std::vector<KeySpec> make_keys() {
               "neighbours' neighbours, about three diameters). The lattice's local "
               "fluctuations (lateral tension under compression) shrink with the reach."),
           1, 8);
+    add("micro.compressive_ratio_temperatures", T::RealList, "degC", "[20.0, 900.0, 1000.0]",
+        "ductile_transition: temperatures of the m table (increasing).");
+    auto& mr = add("micro.compressive_ratio_values", T::RealList, "-", "[500.0, 500.0, 1.0]",
+                   "ductile_transition: the element-stress criterion's m at those temperatures "
+                   "(>= 1), at each beam's mean temperature, linear between points, held "
+                   "outside. Default: brittle (m 500, alumina's compressive over flexural "
+                   "strength with two rings) to ductile (m 1) at 1,000 C; the transition's "
+                   "temperature is not from a cited table.");
+    range(mr, 1.0, kBig);
     add("micro.failure_stress_temperatures", T::RealList, "degC", "[20.0, 650.0]",
         "temperature_strength: temperatures of the sigma_f table (increasing).");
     auto& sf = add("micro.failure_stress_values", T::RealList, "Pa", "[1e9, 1e9]",

@@ -35,6 +35,11 @@ void BeamTemperature::set_expansion_table(const core::CaseFile& c, std::vector<d
     rest_ = std::move(rest);
 }
 
+void BeamTemperature::set_ratio_table(const core::CaseFile& c) {
+    ratio_.emplace(kelvin(c.reals("micro.compressive_ratio_temperatures")),
+                   c.reals("micro.compressive_ratio_values"));
+}
+
 void BeamTemperature::apply(mechanics::CohesiveBeams& beams,
                             const std::vector<double>& temp) const {
     for (Index k = 0; k < beams.size(); ++k) {
@@ -43,6 +48,7 @@ void BeamTemperature::apply(mechanics::CohesiveBeams& beams,
         if (alpha_)
             beams.set_rest_length(k, rest_[k] *
                                          (1.0 + 0.5 * (thermal_strain(ti) + thermal_strain(tj))));
+        if (ratio_) beams.set_compressive_ratio(k, (*ratio_)(tk));
         if (e_macro_) beams.set_youngs_modulus(k, e_room_ * (*e_macro_)(tk) / (*e_macro_)(t_room_));
         if (sigma_ && (breakable_.empty() || breakable_[static_cast<size_t>(k)])) {
             const double sf = (*sigma_)(tk);

@@ -2,6 +2,7 @@
 
 #include "coupling/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace abrade::coupling {
@@ -168,6 +169,11 @@ void build_temperature_stiffness(Scene& s) {
 }
 void build_temperature_strength(Scene& s) {
     s.beam_temperature.set_strength_table(s.c, s.breakable_beams);
+}
+void build_ductile_transition(Scene& s) {
+    const auto m = s.c.reals("micro.compressive_ratio_values");
+    s.mech->beams->set_ratio_per_beam(*std::min_element(m.begin(), m.end()));
+    s.beam_temperature.set_ratio_table(s.c);
 }
 void build_thermal_expansion(Scene& s) {
     const mechanics::CohesiveBeams& b = *s.mech->beams;

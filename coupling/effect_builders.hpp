@@ -26,6 +26,7 @@ void build_interface_limit(Scene& s);
 void build_contact_conduction(Scene& s);
 void build_temperature_stiffness(Scene& s);
 void build_temperature_strength(Scene& s);
+void build_ductile_transition(Scene& s);
 void build_thermal_expansion(Scene& s);
 
 } // namespace abrade::coupling

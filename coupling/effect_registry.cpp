@@ -42,6 +42,18 @@ void check_temperature_strength(const core::CaseFile& c, const core::Shape&) {
             c.fail("micro.failure_stress_temperatures", "temperatures must increase");
 }
 
+void check_ductile_transition(const core::CaseFile& c, const core::Shape&) {
+    if (c.string("micro.failure_criterion") != "element_stress")
+        c.fail("micro.failure_criterion", "effect 'ductile_transition' needs element_stress");
+    const auto t = c.reals("micro.compressive_ratio_temperatures");
+    if (c.reals("micro.compressive_ratio_values").size() != t.size())
+        c.fail("micro.compressive_ratio_values",
+               "expected one value per micro.compressive_ratio_temperatures entry");
+    for (size_t k = 1; k < t.size(); ++k)
+        if (!(t[k] > t[k - 1]))
+            c.fail("micro.compressive_ratio_temperatures", "temperatures must increase");
+}
+
 void check_thermal_expansion(const core::CaseFile& c, const core::Shape&) {
     const auto t = c.reals("material.expansion_temperatures");
     if (c.reals("material.expansion_coefficients").size() != t.size())
@@ -283,6 +295,17 @@ std::vector<Effect> make_registry() {
          true,
          build_temperature_strength,
          check_temperature_strength});
+    add({"ductile_transition",
+         "the element-stress criterion's m follows each beam's temperature: brittle "
+         "(compression far stronger than tension) where cold, ductile (alike) where hot",
+         "coupling",
+         {{"failure", "it sets the failure criterion's ratio"}, {"conduction", kTemperatures}},
+         {{"two_zone", "both set the beams' properties: choose one mode"}},
+         {"micro.compressive_ratio_temperatures", "micro.compressive_ratio_values"},
+         "",
+         true,
+         build_ductile_transition,
+         check_ductile_transition});
     add({"thermal_expansion",
          "each beam's free length follows the thermal strain of its ends (secant "
          "alpha(T) from material.expansion_reference); elements keep their size",

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 namespace abrade::mechanics {
 
@@ -101,14 +102,26 @@ inline double coulomb_mohr_of(const std::array<double, 6>& t, double inverse_rat
     return p[2] - inverse_ratio * p[0];
 }
 
-/// An upper bound of the same, without the eigenvalues: Gershgorin's discs hold
-/// sigma_1 <= max(a_ii + sum |a_ij|) and sigma_3 >= min(a_ii - sum |a_ij|).
-inline double coulomb_mohr_bound(const std::array<double, 6>& t, double inverse_ratio) {
+/// Gershgorin's discs hold sigma_1 <= max(a_ii + sum |a_ij|) = hi and sigma_3 >=
+/// min(a_ii - sum |a_ij|) = lo.
+inline std::pair<double, double> gershgorin(const std::array<double, 6>& t) {
     const double rx = std::abs(t[5]) + std::abs(t[4]), ry = std::abs(t[5]) + std::abs(t[3]),
                  rz = std::abs(t[4]) + std::abs(t[3]);
-    const double hi = std::max({t[0] + rx, t[1] + ry, t[2] + rz});
-    const double lo = std::min({t[0] - rx, t[1] - ry, t[2] - rz});
+    return {std::max({t[0] + rx, t[1] + ry, t[2] + rz}),
+            std::min({t[0] - rx, t[1] - ry, t[2] - rz})};
+}
+
+/// An upper bound of the same, without the eigenvalues.
+inline double coulomb_mohr_bound(const std::array<double, 6>& t, double inverse_ratio) {
+    const auto [hi, lo] = gershgorin(t);
     return hi - inverse_ratio * lo;
+}
+
+/// The same bound for any sigma_t / sigma_c in [0, largest]: -r lo is largest at r = 0
+/// where lo >= 0 and at the largest r where lo < 0.
+inline double coulomb_mohr_bound_any(const std::array<double, 6>& t, double largest) {
+    const auto [hi, lo] = gershgorin(t);
+    return hi - largest * std::min(lo, 0.0);
 }
 
 /// The stress a beam's strength is compared with, by the criterion.
@@ -267,6 +280,16 @@ void CohesiveBeams::set_element_stress_criterion(double compressive_ratio,
     set_failure_criterion(FailureCriterion::ElementStress, compressive_ratio);
 }
 
+void CohesiveBeams::set_ratio_per_beam(double least) {
+    if (criterion_ != FailureCriterion::ElementStress)
+        throw std::invalid_argument("a ratio per beam needs the element-stress criterion");
+    if (!(least >= 1.0))
+        throw std::invalid_argument("the compressive strength ratio must be at least 1");
+    inverse_ratio_beam_.assign(hot_.size(), inverse_ratio_);
+    // The elements' bound screens with the largest sigma_t / sigma_c a beam may take.
+    inverse_ratio_ = std::max(inverse_ratio_, 1.0 / least);
+}
+
 void CohesiveBeams::element_stresses(const ElementState& s) {
     const auto n = static_cast<Index>(element_volume_.size());
 #pragma omp parallel for schedule(static)
@@ -301,7 +324,9 @@ void CohesiveBeams::element_stresses(const ElementState& s) {
         neighbourhood_mean(r == 0 ? element_stress_ : out(r - 1), out(r));
 #pragma omp parallel for schedule(static)
     for (Index e = 0; e < n; ++e)
-        element_eq_[e] = coulomb_mohr_bound(neighbourhood_stress_[e], inverse_ratio_);
+        element_eq_[e] = inverse_ratio_beam_.empty()
+                             ? coulomb_mohr_bound(neighbourhood_stress_[e], inverse_ratio_)
+                             : coulomb_mohr_bound_any(neighbourhood_stress_[e], inverse_ratio_);
 }
 
 void CohesiveBeams::neighbourhood_mean(const std::vector<Sym3>& from, std::vector<Sym3>& to) const {
@@ -332,7 +357,8 @@ double CohesiveBeams::element_equivalent(Index k) const {
     Sym3 m;
     for (size_t c = 0; c < 6; ++c)
         m[c] = 0.5 * (a[c] + b[c]);
-    return coulomb_mohr_of(m, inverse_ratio_);
+    return coulomb_mohr_of(m,
+                           inverse_ratio_beam_.empty() ? inverse_ratio_ : inverse_ratio_beam_[k]);
 }
 
 void CohesiveBeams::find_element_overloads(const ElementState& s) {
@@ -675,6 +701,7 @@ void CohesiveBeams::save(core::StateWriter& out) const {
     for (size_t k = 0; k < hot_.size(); ++k)
         l0[k] = hot_[k].l0;
     out.reals("rest_length", l0);
+    if (!inverse_ratio_beam_.empty()) out.reals("inverse_compressive_ratio", inverse_ratio_beam_);
 }
 
 void CohesiveBeams::restore(const core::StateReader& in) {
@@ -688,21 +715,28 @@ void CohesiveBeams::restore(const core::StateReader& in) {
         set_strength(b, sf[b]);
         hot_[b].l0 = l0[b];
     }
+    if (!inverse_ratio_beam_.empty()) {
+        std::vector<double> r = in.reals("inverse_compressive_ratio");
+        if (r.size() != inverse_ratio_beam_.size())
+            throw std::runtime_error("restart: the checkpoint's beams do not match this scene");
+        inverse_ratio_beam_ = std::move(r);
+    }
 }
 
 std::size_t CohesiveBeams::memory_bytes() const {
-    std::size_t n =
-        capacity_bytes(hot_) + capacity_bytes(load_) + capacity_bytes(i_) + capacity_bytes(j_) +
-        capacity_bytes(rb_) + capacity_bytes(e_) + capacity_bytes(nu_) + capacity_bytes(strength_) +
-        capacity_bytes(break_time_) + capacity_bytes(sigma_vm_) + capacity_bytes(sigma_) +
-        capacity_bytes(tau_) + capacity_bytes(sigma_eq_) + capacity_bytes(broken_) +
-        capacity_bytes(halo_load_) + capacity_bytes(inc_.offset) + capacity_bytes(inc_.beam) +
-        capacity_bytes(schedule_.slot_chunk) + capacity_bytes(schedule_.chunk_element) +
-        capacity_bytes(schedule_.chunk_beam) + capacity_bytes(schedule_.compute) +
-        capacity_bytes(schedule_.slot_halo) + capacity_bytes(schedule_.halo) +
-        capacity_bytes(schedule_.gather) + capacity_bytes(element_volume_) +
-        capacity_bytes(element_stress_) + capacity_bytes(element_eq_) +
-        capacity_bytes(neighbourhood_stress_) + capacity_bytes(ring_scratch_);
+    std::size_t n = capacity_bytes(hot_) + capacity_bytes(load_) + capacity_bytes(i_) +
+                    capacity_bytes(j_) + capacity_bytes(rb_) + capacity_bytes(e_) +
+                    capacity_bytes(nu_) + capacity_bytes(strength_) + capacity_bytes(break_time_) +
+                    capacity_bytes(sigma_vm_) + capacity_bytes(sigma_) + capacity_bytes(tau_) +
+                    capacity_bytes(sigma_eq_) + capacity_bytes(broken_) +
+                    capacity_bytes(halo_load_) + capacity_bytes(inc_.offset) +
+                    capacity_bytes(inc_.beam) + capacity_bytes(schedule_.slot_chunk) +
+                    capacity_bytes(schedule_.chunk_element) + capacity_bytes(schedule_.chunk_beam) +
+                    capacity_bytes(schedule_.compute) + capacity_bytes(schedule_.slot_halo) +
+                    capacity_bytes(schedule_.halo) + capacity_bytes(schedule_.gather) +
+                    capacity_bytes(element_volume_) + capacity_bytes(element_stress_) +
+                    capacity_bytes(element_eq_) + capacity_bytes(neighbourhood_stress_) +
+                    capacity_bytes(ring_scratch_) + capacity_bytes(inverse_ratio_beam_);
     for (const auto& over : over_)
         n += capacity_bytes(over);
     return n;

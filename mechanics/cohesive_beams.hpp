@@ -120,6 +120,11 @@ class CohesiveBeams final : public core::StateOwner {
     }
     /// Beam k's free length now, m (effect thermal_expansion; the packed length at start).
     void set_rest_length(Index k, double l0) { hot_[k].l0 = l0; }
+    /// The element-stress criterion with a ratio m per beam (effect ductile_transition:
+    /// it follows the beam's temperature); `least` is the smallest m any beam will
+    /// take, which bounds the elements' screening. Allocates one value per beam.
+    void set_ratio_per_beam(double least);
+    void set_compressive_ratio(Index k, double m) { inverse_ratio_beam_[k] = 1.0 / m; }
     /// For a restart: the failure state as a checkpoint holds it.
     void restore_failure(std::vector<unsigned char> broken, std::vector<double> break_time);
     /// Checkpoint: failure state, and the E_mu, strength and rest length the
@@ -226,6 +231,8 @@ class CohesiveBeams final : public core::StateOwner {
     std::vector<double> sigma_vm_, sigma_, tau_, sigma_eq_;   ///< only after update_stress
     FailureCriterion criterion_ = FailureCriterion::VonMises;
     double inverse_ratio_ = 1.0; ///< sigma_t / sigma_c, Coulomb-Mohr
+    /// Per beam, with set_ratio_per_beam; inverse_ratio_ is then their largest.
+    std::vector<double> inverse_ratio_beam_;
     std::vector<unsigned char> broken_;
     long broken_version_ = 0;
     Index breakable_ = 0; ///< beams with a finite strength

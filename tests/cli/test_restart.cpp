@@ -81,6 +81,17 @@ std::string run(const fs::path& dir, const std::string& args) {
     return r.output;
 }
 
+// The case in dir run whole, to half its time, and restarted from there: the same
+// state and series.
+void expect_half_and_half_bit_for_bit(const fs::path& dir) {
+    run(dir, "-o " + (dir / "full").string());
+    run(dir, "-o " + (dir / "half").string() + " --set run.t_end=0.1ms");
+    run(dir,
+        "-o " + (dir / "rest").string() + " --restart " + (dir / "half/checkpoint.h5").string());
+    expect_same_state(dir / "full/checkpoint.h5", dir / "rest/checkpoint.h5");
+    EXPECT_EQ(read_file(dir / "full/series.csv"), read_file(dir / "rest/series.csv"));
+}
+
 } // namespace
 
 TEST(Restart, HalfAndHalfIsBitForBitInACoupledRunWithBreakage) {
@@ -154,13 +165,28 @@ TEST(Restart, HalfAndHalfIsBitForBitWithTheServoDescent) {
     const std::string load = "\"load\"";
     c.replace(c.find(load), load.size(), load + ", \"servo_descent\"");
     write_file(dir / "case.toml", c + "\n[damping]\nlocal = 0.3\n");
-    run(dir, "-o " + (dir / "full").string());
-    run(dir, "-o " + (dir / "half").string() + " --set run.t_end=0.1ms");
-    run(dir,
-        "-o " + (dir / "rest").string() + " --restart " + (dir / "half/checkpoint.h5").string());
-    expect_same_state(dir / "full/checkpoint.h5", dir / "rest/checkpoint.h5");
-    EXPECT_EQ(read_file(dir / "full/series.csv"), read_file(dir / "rest/series.csv"));
+    expect_half_and_half_bit_for_bit(dir);
     EXPECT_GT(summary(dir / "full")["descent_fastest_m_s"].get<double>(), 0.0);
+}
+
+// Effect ductile_transition: each beam's m, set from its temperature at the coupling
+// boundary, is part of the state (a restart that took the case's m until the next
+// boundary would break other beams).
+TEST(Restart, HalfAndHalfIsBitForBitWithTheDuctileTransition) {
+    const fs::path dir = temp_dir("restart_ductile");
+    std::string c = small_coupled_case("restart_ductile");
+    const std::string strength = "\"temperature_strength\"";
+    c.replace(c.find(strength), strength.size(), strength + ", \"ductile_transition\"");
+    const std::string micro = "[micro]\n";
+    c.replace(c.find(micro), micro.size(),
+              micro + "failure_criterion = \"element_stress\"\nstress_rings = 2\n"
+                      "compressive_ratio_temperatures = [20.0, 60.0, 120.0]\n"
+                      "compressive_ratio_values = [500.0, 500.0, 1.0]\n");
+    const std::string table = "[inf, inf, 1e8, 1e8]"; // the element stress reads lower
+    c.replace(c.find(table), table.size(), "[inf, inf, 1e7, 1e7]");
+    write_file(dir / "case.toml", c);
+    expect_half_and_half_bit_for_bit(dir);
+    EXPECT_GT(summary(dir / "full")["broken_beams"].get<double>(), 0.0);
 }
 
 TEST(Restart, CheckpointThatDoesNotFitIsRefused) {

@@ -73,6 +73,17 @@ struct Pair {
     }
 };
 
+// Does the beam break at this strength, under the loads of p's state?
+bool breaks_at(CohesiveBeams& beams, Pair& p, double strength) {
+    beams.set_strength(0, strength);
+    for (auto& f : p.s.f)
+        f.setZero();
+    for (auto& t : p.s.torque)
+        t.setZero();
+    beams.add_forces(p.s);
+    return !beams.apply_failure(1e-6).empty();
+}
+
 void expect_rel(double got, double want, double rel) {
     EXPECT_NEAR(got, want, rel * std::abs(want)) << "got " << got << " want " << want;
 }
@@ -232,15 +243,7 @@ TEST(BeamClosedForm, ElementStressTellsTensionFromCompression) {
         p.s.x[1] = Vec3((1 + sign * strain) * p.length(), 0, 0);
         const double n = kE * p.area() * strain; // |N|
         const double sigma = n * (1 + sign * strain) * p.length() / (2 * volume);
-        auto breaks = [&](double strength) {
-            beams.set_strength(0, strength);
-            for (auto& f : p.s.f)
-                f.setZero();
-            for (auto& t : p.s.torque)
-                t.setZero();
-            beams.add_forces(p.s);
-            return !beams.apply_failure(1e-6).empty();
-        };
+        auto breaks = [&](double strength) { return breaks_at(beams, p, strength); };
         const double expected = sign > 0 ? sigma : sigma / m;
         EXPECT_FALSE(breaks(expected * (1 + 1e-9))) << "sign " << sign;
         beams.update_stress(p.s);
@@ -285,6 +288,27 @@ TEST(BeamClosedForm, ElementStressRingsAverageTheNeighboursNeighbours) {
     CohesiveBeams beams(store, elements, {kRatio, kE, kNu});
     EXPECT_THROW(beams.set_element_stress_criterion(8.0, {volume, volume, volume}, 0),
                  std::invalid_argument);
+}
+
+// Effect ductile_transition's ratio per beam: a compressed pair breaks at m times its
+// tensile strength for the beam's own m (8: brittle; 1: ductile, alike), and the
+// elements' screening, bounded with the smallest m, lets no break through unseen.
+TEST(BeamClosedForm, ElementStressRatioPerBeamTellsBrittleFromDuctile) {
+    const double strain = 2e-4, volume = 3e-17;
+    Pair p;
+    p.s.x[1] = Vec3((1 - strain) * p.length(), 0, 0);
+    const double sigma = kE * p.area() * strain * (1 - strain) * p.length() / (2 * volume);
+    for (const double m : {8.0, 1.0}) {
+        CohesiveBeams beams(p.store, p.elements, {kRatio, kE, kNu});
+        beams.set_element_stress_criterion(20.0, {volume, volume});
+        beams.set_ratio_per_beam(1.0);
+        beams.set_compressive_ratio(0, m);
+        auto breaks = [&](double strength) { return breaks_at(beams, p, strength); };
+        EXPECT_FALSE(breaks(sigma / m * (1 + 1e-9))) << "m " << m;
+        EXPECT_TRUE(breaks(sigma / m * (1 - 1e-9))) << "m " << m;
+    }
+    CohesiveBeams von_mises(p.store, p.elements, {kRatio, kE, kNu});
+    EXPECT_THROW(von_mises.set_ratio_per_beam(1.0), std::invalid_argument);
 }
 
 TEST(BeamClosedForm, ObjectiveUnderLargeRigidRotation) {
