@@ -321,16 +321,13 @@ void CohesiveBeams::element_stresses(const ElementState& s) {
         return (rings_ - 1 - q) % 2 == 0 ? neighbourhood_stress_ : ring_scratch_;
     };
     for (int r = 0; r < rings_; ++r)
-        neighbourhood_mean(r == 0 ? element_stress_ : out(r - 1), out(r));
-#pragma omp parallel for schedule(static)
-    for (Index e = 0; e < n; ++e)
-        element_eq_[e] = inverse_ratio_beam_.empty()
-                             ? coulomb_mohr_bound(neighbourhood_stress_[e], inverse_ratio_)
-                             : coulomb_mohr_bound_any(neighbourhood_stress_[e], inverse_ratio_);
+        neighbourhood_mean(r == 0 ? element_stress_ : out(r - 1), out(r), r + 1 == rings_);
 }
 
-void CohesiveBeams::neighbourhood_mean(const std::vector<Sym3>& from, std::vector<Sym3>& to) const {
+void CohesiveBeams::neighbourhood_mean(const std::vector<Sym3>& from, std::vector<Sym3>& to,
+                                       bool last) {
     const auto n = static_cast<Index>(element_volume_.size());
+    const bool per_beam = !inverse_ratio_beam_.empty();
 #pragma omp parallel for schedule(static)
     for (Index e = 0; e < n; ++e) {
         Sym3 t{};
@@ -348,6 +345,10 @@ void CohesiveBeams::neighbourhood_mean(const std::vector<Sym3>& from, std::vecto
         for (double& c : t)
             c /= v;
         to[e] = t;
+        // The last ring's screening bound, in the same pass.
+        if (last)
+            element_eq_[e] = per_beam ? coulomb_mohr_bound_any(t, inverse_ratio_)
+                                      : coulomb_mohr_bound(t, inverse_ratio_);
     }
 }
 

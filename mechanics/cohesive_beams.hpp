@@ -243,8 +243,9 @@ class CohesiveBeams final : public core::StateOwner {
     void element_stresses(const ElementState& s);
     double element_equivalent(Index k) const;
     void find_element_overloads(const ElementState& s);
-    /// to = the volume mean of from over each element and its bonded neighbours.
-    void neighbourhood_mean(const std::vector<Sym3>& from, std::vector<Sym3>& to) const;
+    /// to = the volume mean of from over each element and its bonded neighbours; on
+    /// the last ring also each element's screening bound into element_eq_.
+    void neighbourhood_mean(const std::vector<Sym3>& from, std::vector<Sym3>& to, bool last);
     std::vector<double> element_volume_; ///< only for the element-stress criterion
     std::vector<Sym3> element_stress_;
     std::vector<Sym3> neighbourhood_stress_; ///< volume mean over an element and its bonded
