@@ -132,6 +132,10 @@ void build_melting(Scene& s) {
     s.melting = s.c.real("material.melting_temperature") + kZeroCelsius;
 }
 
+void build_debris_removal(Scene& s) {
+    s.sweep = true;
+}
+
 void build_conduction(Scene& s) {
     s.heat.emplace(s.c, s.body);
 }

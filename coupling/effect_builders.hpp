@@ -17,6 +17,7 @@ void build_load(Scene& s);
 void build_servo_descent(Scene& s);
 void build_settling(Scene& s);
 void build_melting(Scene& s);
+void build_debris_removal(Scene& s);
 void build_conduction(Scene& s);
 void build_flux(Scene& s);
 void build_convection(Scene& s);

@@ -262,6 +262,19 @@ std::vector<Effect> make_registry() {
          "the counts of melted and carried-off elements",
          true,
          build_melting});
+    add({"debris_removal",
+         "at each coupling boundary, a third-body element the sliding workpiece rubs "
+         "(friction power > 0) leaves with it: removed from the scene (no contact, no "
+         "motion, no more heat), its volume still worn; without it the third body stays in "
+         "the contact, held by adhesion, as in the paper",
+         "coupling",
+         {{"failure", "only third body is swept"},
+          {"friction", "it sweeps what the sliding workpiece rubs"}},
+         {},
+         {},
+         "the count of swept elements",
+         true,
+         build_debris_removal});
     add({"contact_conduction",
          "heat through element contacts no intact beam joins, G = 2 K a, a = sqrt(R_eff overlap) "
          "or the real (Hertz) contact's radius",

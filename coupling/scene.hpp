@@ -41,6 +41,7 @@ struct Scene {
     std::vector<Vec3> start_positions;          ///< for the measured displacements
     bool failure = false;                       ///< beams break
     double melting = 0.0;                       ///< K: effect melting, else 0
+    bool sweep = false;                         ///< effect debris_removal
     std::vector<unsigned char> breakable_beams; ///< two_zone: only these may break
     long interval = 1;                          ///< mechanical steps per thermal interval
 

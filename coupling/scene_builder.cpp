@@ -166,6 +166,7 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
     if (s.mech) {
         s.mech->finish(c, body);
         s.wear.emplace(body, s.mech->beams.get());
+        if (s.sweep) s.wear->enable_sweep();
         s.dt = s.mech->dt;
         s.n_steps = s.mech->n_steps;
     } else {

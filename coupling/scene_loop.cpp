@@ -36,7 +36,22 @@ void conduct_contacts(Scene& s) {
 
 // What the contacts at the start of an interval give the heat: the sources' powers.
 void heat_from_contacts(Scene& s) {
-    if (s.heat && s.mech) s.heat->set_contact_forces(s.mech->contacts->plane_normal_force());
+    if (!s.heat || !s.mech) return;
+    if (!s.sweep) {
+        s.heat->set_contact_forces(s.mech->contacts->plane_normal_force());
+        return;
+    }
+    // Swept debris touched the workpiece at the last force evaluation, but has left
+    // with it: its share of the next interval's friction heat goes to what stays.
+    std::vector<double> fn = s.mech->contacts->plane_normal_force();
+    for (size_t e = 0; e < fn.size(); ++e)
+        if (mechanics::removed(s.mech->s.fixed[e])) fn[e] = 0.0;
+    s.heat->set_contact_forces(fn);
+}
+
+// Effect debris_removal: the third body the sliding workpiece rubs leaves with it.
+void sweep_debris(Scene& s) {
+    if (s.sweep) s.wear->sweep(s.mech->s, s.mech->contacts->plane_friction_power());
 }
 
 void temperatures_to_beams(Scene& s) {
@@ -194,6 +209,7 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
                     if (s.melting > 0)
                         s.wear->melt(*s.mech->beams, s.mech->s, s.heat->temperatures(), s.melting,
                                      t);
+                    sweep_debris(s);
                     s.heat->track_peaks(s.wear->third(), s.mech->s.fixed);
                     heat_from_contacts(s);
                     conduct_contacts(s);
@@ -202,6 +218,7 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
                 temperatures_to_beams(s);
                 s.heat->add_wall_s(seconds_since(t0));
             }
+            if (!s.heat && boundary) sweep_debris(s);
             if (s.mech) s.mech->after_step(step, t, s.wear->third());
             const bool out_now =
                 t >= static_cast<double>(s.next_output) * dt_out - 0.5 * s.dt || step == s.n_steps;

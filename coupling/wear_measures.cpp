@@ -58,12 +58,28 @@ Index WearMeasures::melt(mechanics::CohesiveBeams& beams, mechanics::ElementStat
     // conduct it (measured: 21,000 C).
     for (size_t e = 0; e < temperature.size(); ++e)
         if (third_[e] && !removed(fixed[e]) && temperature[e] > melting) {
-            fixed[e] = FixX | FixY | FixZ | FixRotation | Removed;
-            s.v[e].setZero();
-            s.w[e].setZero();
+            remove(s, e);
             ++carried_off_;
             carried_off_hottest_ = std::max(carried_off_hottest_, temperature[e]);
         }
+    return count;
+}
+
+void WearMeasures::remove(mechanics::ElementState& s, size_t e) {
+    using namespace mechanics;
+    s.fixed[e] = FixX | FixY | FixZ | FixRotation | Removed;
+    s.v[e].setZero();
+    s.w[e].setZero();
+}
+
+Index WearMeasures::sweep(mechanics::ElementState& s, const std::vector<double>& friction_power) {
+    Index count = 0;
+    for (size_t e = 0; e < third_.size(); ++e)
+        if (third_[e] && !mechanics::removed(s.fixed[e]) && friction_power[e] > 0) {
+            remove(s, e);
+            ++count;
+        }
+    swept_ += count;
     return count;
 }
 
@@ -148,6 +164,7 @@ void WearMeasures::add_measures(nlohmann::json& m, core::Body& body) const {
     m["melted_elements"] = melted_;
     m["carried_off_elements"] = carried_off_;
     if (carried_off_ > 0) m["carried_off_hottest_C"] = carried_off_hottest_ - kZeroCelsius;
+    if (sweeping_) m["swept_elements"] = swept_;
 }
 
 void WearMeasures::save(core::StateWriter& out) const {
@@ -161,6 +178,7 @@ void WearMeasures::save(core::StateWriter& out) const {
     out.count("melted_count", melted_);
     out.count("carried_off_count", carried_off_);
     out.real("carried_off_hottest", carried_off_hottest_);
+    if (sweeping_) out.count("swept_count", swept_);
 }
 
 void WearMeasures::restore(const core::StateReader& in) {
@@ -178,6 +196,7 @@ void WearMeasures::restore(const core::StateReader& in) {
     melted_ = static_cast<Index>(in.count("melted_count"));
     carried_off_ = static_cast<Index>(in.count("carried_off_count"));
     carried_off_hottest_ = in.real("carried_off_hottest");
+    if (sweeping_) swept_ = static_cast<Index>(in.count("swept_count"));
 }
 
 } // namespace abrade::coupling

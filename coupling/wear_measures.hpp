@@ -28,6 +28,13 @@ class WearMeasures final : public core::StateOwner {
     /// melted now.
     Index melt(mechanics::CohesiveBeams& beams, mechanics::ElementState& s,
                const std::vector<double>& temperature, double melting, double t);
+    /// Effect debris_removal: every third-body element the sliding workpieces rub
+    /// (friction power > 0 at the last force evaluation) leaves with them, removed
+    /// from the scene as a carried-off molten one is, its volume still worn. Returns
+    /// how many left now.
+    Index sweep(mechanics::ElementState& s, const std::vector<double>& friction_power);
+    /// Sweeping is on (its count is saved and reported only then).
+    void enable_sweep() { sweeping_ = true; }
     Index melted() const { return melted_; }
     Index carried_off() const { return carried_off_; }
     /// 1 for third-body elements.
@@ -56,6 +63,10 @@ class WearMeasures final : public core::StateOwner {
     double volume_ = 0.0, onset_ = -1.0, max_height_ = 0.0;
     Index third_count_ = 0, broken_ = 0, without_beams_ = 0, melted_ = 0, carried_off_ = 0;
     double carried_off_hottest_ = 0.0; ///< K, the hottest element at its removal
+    bool sweeping_ = false;
+    Index swept_ = 0;
+    /// Takes element e out of the scene (mechanics::Removed, at rest).
+    static void remove(mechanics::ElementState& s, size_t e);
     void make_third(Index e, std::vector<unsigned char>& fixed, double t);
     /// Breaks what `now` lists: elements left without a beam become third body.
     void account(const std::vector<Index>& now, const mechanics::CohesiveBeams& beams,

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <csignal>
 #include <map>
+#include <string_view>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -37,7 +38,10 @@ std::map<std::string, double> numeric_attributes(hid_t obj) {
         char name[256] = {};
         H5Aget_name(a, sizeof name, name);
         const hid_t type = H5Aget_type(a);
-        if (H5Tget_class(type) != H5T_STRING) {
+        const std::string_view key = name;
+        // Wall times (settle_wall_s) are what a run took, not its state.
+        const bool wall = key.size() >= 6 && key.substr(key.size() - 6) == "wall_s";
+        if (H5Tget_class(type) != H5T_STRING && !wall) {
             double v = 0.0;
             H5Aread(a, H5T_NATIVE_DOUBLE, &v);
             out[name] = v;
@@ -81,11 +85,11 @@ std::string run(const fs::path& dir, const std::string& args) {
     return r.output;
 }
 
-// The case in dir run whole, to half its time, and restarted from there: the same
-// state and series.
-void expect_half_and_half_bit_for_bit(const fs::path& dir) {
+// The case in dir run whole, to `half` (its half time), and restarted from there:
+// the same state and series.
+void expect_half_and_half_bit_for_bit(const fs::path& dir, const std::string& half = "0.1ms") {
     run(dir, "-o " + (dir / "full").string());
-    run(dir, "-o " + (dir / "half").string() + " --set run.t_end=0.1ms");
+    run(dir, "-o " + (dir / "half").string() + " --set run.t_end=" + half);
     run(dir,
         "-o " + (dir / "rest").string() + " --restart " + (dir / "half/checkpoint.h5").string());
     expect_same_state(dir / "full/checkpoint.h5", dir / "rest/checkpoint.h5");
@@ -187,6 +191,23 @@ TEST(Restart, HalfAndHalfIsBitForBitWithTheDuctileTransition) {
     write_file(dir / "case.toml", c);
     expect_half_and_half_bit_for_bit(dir);
     EXPECT_GT(summary(dir / "full")["broken_beams"].get<double>(), 0.0);
+}
+
+// Effect debris_removal: what was swept stays out of the scene after a restart, and
+// its count with it (the small physical scene, whose tip tears off and is swept).
+TEST(Restart, HalfAndHalfIsBitForBitWithDebrisRemoval) {
+    const fs::path dir = temp_dir("restart_swept");
+    std::string c = read_file(source_dir() / "tests/data/physical_small.toml");
+    const std::string melting = "\"melting\"";
+    c.replace(c.find(melting), melting.size(), "\"debris_removal\"");
+    // 0.02 ms a whole number of coupling intervals (200 steps), as a restart needs.
+    const std::string run_table = "[run]\n";
+    c.replace(c.find(run_table), run_table.size(), run_table + "dt = 1e-7\n");
+    write_file(dir / "case.toml", c);
+    expect_half_and_half_bit_for_bit(dir, "0.02ms");
+    EXPECT_GT(summary(dir / "half")["swept_elements"].get<double>(), 0.0);
+    EXPECT_GT(summary(dir / "full")["swept_elements"].get<double>(),
+              summary(dir / "half")["swept_elements"].get<double>());
 }
 
 TEST(Restart, CheckpointThatDoesNotFitIsRefused) {

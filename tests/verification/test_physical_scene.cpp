@@ -123,3 +123,28 @@ TEST(PhysicalScene, InterfaceLimitKeepsTheContactBelowTheWorkpiecesMelting) {
     EXPECT_GT(peak, 150.0 - 0.05 * (150.0 - 20.0));
     EXPECT_LT(s["thermal_energy_balance_error"].get<double>(), 1e-4);
 }
+
+// Effect debris_removal: the third body the sliding workpiece rubs leaves with it at
+// each coupling boundary, worn but out of the scene; the books still close.
+TEST(PhysicalScene, DebrisRemovalSweepsTheThirdBodyTheWorkpieceRubs) {
+    const std::string effects =
+        " --set 'effects.list=[\"beams\", \"failure\", \"plane_contact\", \"friction\", "
+        "\"pair_contact\", \"adhesion\", \"load\", \"settling\", \"conduction\", "
+        "\"contact_conduction\", \"friction_heating\", \"debris_removal\", "
+        "\"temperature_stiffness\", \"temperature_strength\"]'";
+    const nlohmann::json kept = run("physical_kept"); // the same scene, third body kept
+    const nlohmann::json s = run("physical_swept", effects);
+    const double swept = s["swept_elements"], third = s["third_body_count"];
+    const double work = s["friction_work_J"], heat = s["friction_heat_J"];
+    std::printf("swept %g of %g third-body elements (%.4g mm3 worn; kept in the contact: %g, "
+                "%.4g mm3); friction work %.6g J against %.6g kept; balance %.3g\n",
+                swept, third, s["wear_volume_mm3"].get<double>(),
+                kept["third_body_count"].get<double>(), kept["wear_volume_mm3"].get<double>(), work,
+                kept["friction_work_J"].get<double>(),
+                s["thermal_energy_balance_error"].get<double>());
+    EXPECT_FALSE(kept.contains("swept_elements")); // not asked for, not reported
+    EXPECT_GT(swept, 0);
+    EXPECT_LE(swept, third);
+    EXPECT_NEAR(heat + s["friction_heat_dropped_J"].get<double>(), 0.52 * work, 1e-6 * work);
+    EXPECT_LT(s["thermal_energy_balance_error"].get<double>(), 1e-4);
+}
