@@ -132,7 +132,8 @@ TEST(PhysicalScene, DebrisRemovalSweepsTheThirdBodyTheWorkpieceRubs) {
         "\"pair_contact\", \"adhesion\", \"load\", \"settling\", \"conduction\", "
         "\"contact_conduction\", \"friction_heating\", \"debris_removal\", "
         "\"temperature_stiffness\", \"temperature_strength\"]'";
-    const nlohmann::json kept = run("physical_kept"); // the same scene, third body kept
+    // The case as it stands (melting, no sweeping): its third body stays in the contact.
+    const nlohmann::json kept = run("physical_kept");
     const nlohmann::json s = run("physical_swept", effects);
     const double swept = s["swept_elements"], third = s["third_body_count"];
     const double work = s["friction_work_J"], heat = s["friction_heat_J"];
