@@ -45,6 +45,18 @@ inline V3 rotate(const V3& qv, __m256d qw, const V3& v) {
             add(add(v.z, mul(qw, uv.z)), c.z)};
 }
 
+/// x, y, z of a Vec3 and z again in the fourth lane (not to be used), without
+/// reading past it. (Masked loads and stores are slow on some cores; a zeroed
+/// fourth lane made GCC move registers with an encoding of vmovq that Valgrind
+/// 3.19 cannot run.)
+inline __m256d load3(const double* p) {
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_loaddup_pd(p + 2), 1);
+}
+inline void store3(double* p, __m256d a) {
+    _mm_storeu_pd(p, _mm256_castpd256_pd128(a));
+    _mm_store_sd(p + 2, _mm256_extractf128_pd(a, 1));
+}
+
 /// The four doubles base[index[0..3]]. (The masked form with a zero source:
 /// GCC 12 warns on the plain one's undefined source.)
 inline __m256d gather(const double* base, __m128i index) {

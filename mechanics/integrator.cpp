@@ -221,10 +221,11 @@ template <class Body>
 void over_ranges(Index n, const std::vector<Index>* ranges, Index align, Body body) {
     const int threads = omp_get_max_threads();
     if (!ranges || ranges->size() != static_cast<size_t>(threads) + 1 || threads == 1) {
-        const Index parts = (n + align - 1) / align;
+        // Blocks of 64 aligned groups: a call per element cost a third of the loop.
+        const Index block = 64 * align, parts = (n + block - 1) / block;
 #pragma omp parallel for schedule(static)
         for (Index b = 0; b < parts; ++b)
-            body(align * b, std::min<Index>(n, align * (b + 1)));
+            body(block * b, std::min<Index>(n, block * (b + 1)));
         return;
     }
     const auto start = [&](int t) {

@@ -29,24 +29,24 @@ struct FrictionPair {
     double damping_t; ///< tangential dashpot 2 zeta sqrt(k_t m)
 };
 
-/// The lower element of a block of pairs and the law's constants.
+/// The law's constants.
 struct FrictionRow {
-    Vec3 x, v, w;
-    double r;      ///< its radius
     double kn, kt; ///< normal and tangential stiffness
     double inv_kt; ///< 1 / kt
     double dt;     ///< the step the history advances by
 };
 
-/// One block's inputs, lane k for k < count: the other element j[k], its pair's
-/// constants pair[k], the friction coefficient mu[k] and the pair's spring
-/// stretch[k] (advanced in place).
+/// One block's inputs, lane k for k < count: the pair's lower element i[k] and
+/// upper one j[k], its constants pair[k], the friction coefficient mu[k] and its
+/// spring stretch[k] (advanced in place). A block may hold pairs of several rows. Lanes from count
+/// on are never read (left unset: clearing them cost 2 % of the contact step).
 struct FrictionLanes {
     int count = 0;
-    Index j[4] = {0, 0, 0, 0};
-    const FrictionPair* pair[4] = {nullptr, nullptr, nullptr, nullptr};
-    double mu[4] = {0, 0, 0, 0};
-    Vec3* stretch[4] = {nullptr, nullptr, nullptr, nullptr};
+    Index i[4];
+    Index j[4];
+    const FrictionPair* pair[4];
+    double mu[4];
+    Vec3* stretch[4];
 };
 
 /// Per lane (structure of arrays): the term on the lower element, fn n - F_t (it
@@ -62,26 +62,34 @@ struct FrictionOut {
     unsigned touching = 0;
 };
 
+/// The state of a pair's element: position, velocity, angular velocity, radius.
+struct FrictionEnd {
+    const Vec3 &x, &v, &w;
+    double r;
+};
+
 /// The law on one pair (lane k of out). The stretch is set back to zero when the
 /// pair does not overlap.
-inline void friction_lane(const FrictionRow& r, const Vec3& xj, const Vec3& vj, const Vec3& wj,
-                          double rj, const FrictionPair& q, double mu, Vec3& stretch,
-                          FrictionOut& out, int k) {
-    const double dx = xj[0] - r.x[0], dy = xj[1] - r.x[1], dz = xj[2] - r.x[2];
+inline void friction_lane(const FrictionRow& r, const FrictionEnd& ei, const FrictionEnd& ej,
+                          const FrictionPair& q, double mu, Vec3& stretch, FrictionOut& out,
+                          int k) {
+    const Vec3 &xi = ei.x, &vi = ei.v, &wi = ei.w, &xj = ej.x, &vj = ej.v, &wj = ej.w;
+    const double ri = ei.r, rj = ej.r;
+    const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
     const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double inv = 1.0 / dist;
     const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
     const double gap = dist - q.reach;
-    const double dvx = vj[0] - r.v[0], dvy = vj[1] - r.v[1], dvz = vj[2] - r.v[2];
+    const double dvx = vj[0] - vi[0], dvy = vj[1] - vi[1], dvz = vj[2] - vi[2];
     const double vn = dvx * nx + dvy * ny + dvz * nz; // > 0 separating
     const double push = -(r.kn * gap) - q.damping * vn;
     const double fn = push > 0 ? push : 0.0; // as the vector max(push, 0) reads
 
     // The contact point splits the distance as the radii do.
     const double a = dist * q.inv_rsum;
-    const double ai = a * r.r, aj = a * rj;
-    const double ux = ai * r.w[0] + aj * wj[0], uy = ai * r.w[1] + aj * wj[1],
-                 uz = ai * r.w[2] + aj * wj[2];
+    const double ai = a * ri, aj = a * rj;
+    const double ux = ai * wi[0] + aj * wj[0], uy = ai * wi[1] + aj * wj[1],
+                 uz = ai * wi[2] + aj * wj[2];
     const double vcx = dvx - (uy * nz - uz * ny), vcy = dvy - (uz * nx - ux * nz),
                  vcz = dvz - (ux * ny - uy * nx);
     const double vcn = vcx * nx + vcy * ny + vcz * nz;
@@ -119,22 +127,14 @@ inline void friction_block_scalar(const FrictionRow& r, const FrictionLanes& l, 
                                   FrictionOut& out) {
     out.touching = 0;
     for (int k = 0; k < l.count; ++k) {
-        const Index j = l.j[k];
-        friction_lane(r, x[j], v[j], w[j], radius[j], *l.pair[k], l.mu[k], *l.stretch[k], out, k);
+        const Index i = l.i[k], j = l.j[k];
+        friction_lane(r, {x[i], v[i], w[i], radius[i]}, {x[j], v[j], w[j], radius[j]}, *l.pair[k],
+                      l.mu[k], *l.stretch[k], out, k);
     }
 }
 
 #if defined(__AVX2__)
 namespace avx2 {
-/// x, y, z of a Vec3 (and a fourth lane that is not used), without reading past
-/// it. (Masked loads and stores are slow on some cores.)
-inline __m256d load3(const double* p) {
-    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_load_sd(p + 2), 1);
-}
-inline void store3(double* p, __m256d a) {
-    _mm_storeu_pd(p, _mm256_castpd256_pd128(a));
-    _mm_store_sd(p + 2, _mm256_extractf128_pd(a, 1));
-}
 /// Four rows [x y z _] as the vectors of their x, y and z.
 inline V3 columns(__m256d r0, __m256d r1, __m256d r2, __m256d r3) {
     const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1),
@@ -142,32 +142,50 @@ inline V3 columns(__m256d r0, __m256d r1, __m256d r2, __m256d r3) {
     return {_mm256_permute2f128_pd(t0, t2, 0x20), _mm256_permute2f128_pd(t1, t3, 0x20),
             _mm256_permute2f128_pd(t0, t2, 0x31)};
 }
-inline V3 broadcast(const Vec3& a) {
-    return {_mm256_set1_pd(a[0]), _mm256_set1_pd(a[1]), _mm256_set1_pd(a[2])};
+} // namespace avx2
+
+namespace avx2 {
+/// FrictionOut in registers: the columns of the four lanes.
+struct FrictionRegs {
+    V3 normal, moment, n;
+    __m256d gap, dist;
+    unsigned touching; ///< bit k: lane k overlaps (lanes < count only)
+};
+/// Three columns as four rows [x y z 0], lane k in row k.
+inline void rows(const V3& c, __m256d out[4]) {
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256d u0 = _mm256_unpacklo_pd(c.x, c.y), u1 = _mm256_unpackhi_pd(c.x, c.y),
+                  u2 = _mm256_unpacklo_pd(c.z, zero), u3 = _mm256_unpackhi_pd(c.z, zero);
+    out[0] = _mm256_permute2f128_pd(u0, u2, 0x20);
+    out[1] = _mm256_permute2f128_pd(u1, u3, 0x20);
+    out[2] = _mm256_permute2f128_pd(u0, u2, 0x31);
+    out[3] = _mm256_permute2f128_pd(u1, u3, 0x31);
 }
 } // namespace avx2
 
 /// Four lanes in vector registers (lanes past count repeat lane 0 and are not
-/// stored).
-[[gnu::always_inline]] inline void friction_block_avx2(const FrictionRow& r, const FrictionLanes& l,
-                                                       const Vec3* x, const Vec3* v, const Vec3* w,
-                                                       const double* radius, FrictionOut& out) {
+/// stored); the stretches are written back, the rest returned.
+[[gnu::always_inline]] inline avx2::FrictionRegs
+friction_block_regs(const FrictionRow& r, const FrictionLanes& l, const Vec3* x, const Vec3* v,
+                    const Vec3* w, const double* radius) {
     using namespace avx2;
-    Index j[4];
+    Index i[4], j[4];
     const FrictionPair* q[4];
     Vec3* s[4];
     for (int k = 0; k < 4; ++k) {
         const int from = k < l.count ? k : 0;
+        i[k] = l.i[from];
         j[k] = l.j[from];
         q[k] = l.pair[from];
         s[k] = l.stretch[from];
     }
-    const auto column = [&](const Vec3* a) {
-        return columns(load3(a[j[0]].data()), load3(a[j[1]].data()), load3(a[j[2]].data()),
-                       load3(a[j[3]].data()));
+    const auto column = [](const Vec3* a, const Index* e) {
+        return columns(load3(a[e[0]].data()), load3(a[e[1]].data()), load3(a[e[2]].data()),
+                       load3(a[e[3]].data()));
     };
-    const V3 xi = broadcast(r.x), vi = broadcast(r.v), wi = broadcast(r.w);
-    const V3 xj = column(x), vj = column(v), wj = column(w);
+    const V3 xi = column(x, i), vi = column(v, i), wi = column(w, i);
+    const V3 xj = column(x, j), vj = column(v, j), wj = column(w, j);
+    const __m256d ri = _mm256_set_pd(radius[i[3]], radius[i[2]], radius[i[1]], radius[i[0]]);
     const __m256d rj = _mm256_set_pd(radius[j[3]], radius[j[2]], radius[j[1]], radius[j[0]]);
     // The four pairs' constants, transposed.
     const __m256d p0 = _mm256_loadu_pd(&q[0]->reach), p1 = _mm256_loadu_pd(&q[1]->reach),
@@ -193,7 +211,7 @@ inline V3 broadcast(const Vec3& a) {
     const __m256d fn = _mm256_max_pd(sub(neg(mul(_mm256_set1_pd(r.kn), gap)), mul(damping, vn)),
                                      _mm256_setzero_pd());
     const __m256d a = mul(dist, inv_rsum);
-    const __m256d ai = mul(a, _mm256_set1_pd(r.r)), aj = mul(a, rj);
+    const __m256d ai = mul(a, ri), aj = mul(a, rj);
     const V3 u = {add(mul(ai, wi.x), mul(aj, wj.x)), add(mul(ai, wi.y), mul(aj, wj.y)),
                   add(mul(ai, wi.z), mul(aj, wj.z))};
     const V3 c = cross(u, n);
@@ -225,28 +243,37 @@ inline V3 broadcast(const Vec3& a) {
     }
     sv = {_mm256_and_pd(sv.x, touching), _mm256_and_pd(sv.y, touching),
           _mm256_and_pd(sv.z, touching)};
-    _mm256_store_pd(out.normal[0], sub(mul(fn, n.x), f.x));
-    _mm256_store_pd(out.normal[1], sub(mul(fn, n.y), f.y));
-    _mm256_store_pd(out.normal[2], sub(mul(fn, n.z), f.z));
-    const V3 m = cross(n, f);
-    _mm256_store_pd(out.moment[0], mul(a, m.x));
-    _mm256_store_pd(out.moment[1], mul(a, m.y));
-    _mm256_store_pd(out.moment[2], mul(a, m.z));
-    _mm256_store_pd(out.n[0], n.x);
-    _mm256_store_pd(out.n[1], n.y);
-    _mm256_store_pd(out.n[2], n.z);
-    _mm256_store_pd(out.gap, gap);
-    _mm256_store_pd(out.dist, dist);
-    out.touching = static_cast<unsigned>(_mm256_movemask_pd(touching)) & ((1u << l.count) - 1u);
     // The stretches back, row by row, the lanes in use only.
-    const __m256d zero = _mm256_setzero_pd();
-    const __m256d u0 = _mm256_unpacklo_pd(sv.x, sv.y), u1 = _mm256_unpackhi_pd(sv.x, sv.y),
-                  u2 = _mm256_unpacklo_pd(sv.z, zero), u3 = _mm256_unpackhi_pd(sv.z, zero);
-    const __m256d rows[4] = {
-        _mm256_permute2f128_pd(u0, u2, 0x20), _mm256_permute2f128_pd(u1, u3, 0x20),
-        _mm256_permute2f128_pd(u0, u2, 0x31), _mm256_permute2f128_pd(u1, u3, 0x31)};
+    __m256d back[4];
+    rows(sv, back);
     for (int k = 0; k < l.count; ++k)
-        store3(s[k]->data(), rows[k]);
+        store3(s[k]->data(), back[k]);
+    const V3 m = cross(n, f);
+    return {{sub(mul(fn, n.x), f.x), sub(mul(fn, n.y), f.y), sub(mul(fn, n.z), f.z)},
+            {mul(a, m.x), mul(a, m.y), mul(a, m.z)},
+            n,
+            gap,
+            dist,
+            static_cast<unsigned>(_mm256_movemask_pd(touching)) & ((1u << l.count) - 1u)};
+}
+
+/// friction_block_regs stored as FrictionOut.
+[[gnu::always_inline]] inline void friction_block_avx2(const FrictionRow& r, const FrictionLanes& l,
+                                                       const Vec3* x, const Vec3* v, const Vec3* w,
+                                                       const double* radius, FrictionOut& out) {
+    const avx2::FrictionRegs g = friction_block_regs(r, l, x, v, w, radius);
+    _mm256_store_pd(out.normal[0], g.normal.x);
+    _mm256_store_pd(out.normal[1], g.normal.y);
+    _mm256_store_pd(out.normal[2], g.normal.z);
+    _mm256_store_pd(out.moment[0], g.moment.x);
+    _mm256_store_pd(out.moment[1], g.moment.y);
+    _mm256_store_pd(out.moment[2], g.moment.z);
+    _mm256_store_pd(out.n[0], g.n.x);
+    _mm256_store_pd(out.n[1], g.n.y);
+    _mm256_store_pd(out.n[2], g.n.z);
+    _mm256_store_pd(out.gap, g.gap);
+    _mm256_store_pd(out.dist, g.dist);
+    out.touching = g.touching;
 }
 #endif
 

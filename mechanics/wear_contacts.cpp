@@ -269,62 +269,105 @@ WearContacts::pair_terms(const ElementState& s, Index i, Index c,
     return terms;
 }
 
+template <class Block>
+[[gnu::always_inline]] inline void WearContacts::push_pairs(const ElementState& s, Index i,
+                                                            Index c0, Index c1,
+                                                            const std::vector<unsigned char>& third,
+                                                            FrictionBuffer& buf, Block&& block) {
+    const PairFriction& law = *laws_.pair_friction;
+    const bool adhesion = laws_.adhesion.has_value();
+    // With no third body in the scene (the call's any_third_), no pair reads it.
+    const bool third_i = any_third_ && third[i];
+    const double xi = s.x[i][0], yi = s.x[i][1], zi = s.x[i][2];
+    // Plain pointers: through the members the compiler read them again after each
+    // store.
+    const Index* const cand_j = cand_j_.data();
+    const Index* const entry = cand_.data();
+    const FrictionPair* const pairs = friction_pair_.data();
+    Vec3* const shear = shear_.data();
+    const unsigned char* const fixed = s.fixed.data();
+    const unsigned char* const third_of = third.data();
+    const Vec3* const x = s.x.data();
+    FrictionLanes& lanes = buf.lanes;
+    for (Index c = c0; c < c1; ++c) {
+        const Index j = cand_j[c];
+        if (removed(fixed[j])) continue;
+        const bool third_body = third_i || (any_third_ && third_of[j]);
+        const bool sticky = adhesion && third_body;
+        Vec3& stretch = shear[entry[c]];
+        const FrictionPair& q = pairs[c];
+        if (!sticky) {
+            // A pair clearly apart is what the law would make of it (no terms, its
+            // spring let go) without going through it: only pairs within a hair of
+            // touching reach the law, which decides exactly. A third of the
+            // candidates, in a packed body.
+            const double dx = x[j][0] - xi, dy = x[j][1] - yi, dz = x[j][2] - zi;
+            if (dx * dx + dy * dy + dz * dz > q.reach * q.reach * (1.0 + 1e-9)) {
+                stretch.setZero();
+                continue;
+            }
+        }
+        const int k = lanes.count++;
+        buf.cand[k] = c;
+        lanes.i[k] = i;
+        lanes.j[k] = j;
+        lanes.pair[k] = &q;
+        lanes.mu[k] = third_body ? law.mu_third : law.mu_grain;
+        if (sticky) buf.sticky |= 1u << k;
+        lanes.stretch[k] = &stretch;
+        if (lanes.count == 4) {
+            block(buf);
+            lanes.count = 0;
+            buf.sticky = 0;
+        }
+    }
+}
+
+FrictionRow WearContacts::friction_row() const {
+    const double kt = laws_.pair_friction->stiffness;
+    return {laws_.normal.stiffness, kt, 1.0 / kt, dt_};
+}
+
 template <class Emit>
 [[gnu::always_inline]] inline void
 WearContacts::friction_pairs(const ElementState& s, Index i, Index c0, Index c1,
                              const std::vector<unsigned char>& third, Emit&& emit) {
-    const PairFriction& law = *laws_.pair_friction;
-    const Adhesion* adhesion = laws_.adhesion ? &*laws_.adhesion : nullptr;
-    const FrictionRow row{s.x[i],
-                          s.v[i],
-                          s.w[i],
-                          radius_[i],
-                          laws_.normal.stiffness,
-                          law.stiffness,
-                          1.0 / law.stiffness,
-                          dt_};
-    FrictionLanes lanes;
-    Index cand[4];
+    const FrictionRow row = friction_row();
+    FrictionBuffer buf;
+    const auto block = [&](const FrictionBuffer& b) { friction_emit(s, row, b, emit); };
+    push_pairs(s, i, c0, c1, third, buf, block);
+    if (buf.lanes.count) block(buf);
+}
+
+template <class Emit>
+[[gnu::always_inline]] inline void
+WearContacts::friction_emit(const ElementState& s, const FrictionRow& row,
+                            const FrictionBuffer& buf, Emit&& emit) {
+    const FrictionLanes& lanes = buf.lanes;
     FrictionOut out;
     PairTerms t;
-    const auto flush = [&] {
-        friction_block(row, lanes, s.x.data(), s.v.data(), s.w.data(), radius_.data(), out);
-        for (int k = 0; k < lanes.count; ++k) {
-            const auto e = static_cast<size_t>(cand[k]);
-            const Index j = lanes.j[k];
-            unsigned char terms = 0;
-            if (out.touching & (1u << k)) {
-                t.normal = Vec3(out.normal[0][k], out.normal[1][k], out.normal[2][k]);
-                t.moment = Vec3(out.moment[0][k], out.moment[1][k], out.moment[2][k]);
-                terms = kNormal | kMoment;
-            }
-            if (adhesion && (third[i] || third[j])) {
-                // The pull of a sticky pair, touching or within its range.
-                const double r_eff = pair_[e].r_eff, pull_range = adhesion->range * r_eff;
-                if (out.dist[k] - (radius_[i] + radius_[j]) < pull_range &&
-                    out.gap[k] < pull_range) {
-                    const Vec3 nij(out.n[0][k], out.n[1][k], out.n[2][k]);
-                    t.adhesion = adhesion->gamma * laws_.normal.stiffness * r_eff * nij;
-                    terms |= kAdhesion;
-                }
-            }
-            emit(cand[k], terms, t);
+    friction_block(row, lanes, s.x.data(), s.v.data(), s.w.data(), radius_.data(), out);
+    for (int k = 0; k < lanes.count; ++k) {
+        const auto e = static_cast<size_t>(buf.cand[k]);
+        const Index i = lanes.i[k], j = lanes.j[k];
+        unsigned char terms = 0;
+        if (out.touching & (1u << k)) {
+            t.normal = Vec3(out.normal[0][k], out.normal[1][k], out.normal[2][k]);
+            t.moment = Vec3(out.moment[0][k], out.moment[1][k], out.moment[2][k]);
+            terms = kNormal | kMoment;
         }
-        lanes.count = 0;
-    };
-    for (Index c = c0; c < c1; ++c) {
-        const auto e = static_cast<size_t>(c);
-        const Index j = cand_j_[e];
-        if (removed(s.fixed[j])) continue;
-        const int k = lanes.count++;
-        cand[k] = c;
-        lanes.j[k] = j;
-        lanes.pair[k] = &friction_pair_[e];
-        lanes.mu[k] = third[i] || third[j] ? law.mu_third : law.mu_grain;
-        lanes.stretch[k] = &shear_[static_cast<size_t>(cand_[e])];
-        if (lanes.count == 4) flush();
+        if (buf.sticky & (1u << k)) {
+            // The pull of a sticky pair, touching or within its range.
+            const Adhesion& adhesion = *laws_.adhesion;
+            const double r_eff = pair_[e].r_eff, pull_range = adhesion.range * r_eff;
+            if (out.dist[k] - (radius_[i] + radius_[j]) < pull_range && out.gap[k] < pull_range) {
+                const Vec3 nij(out.n[0][k], out.n[1][k], out.n[2][k]);
+                t.adhesion = adhesion.gamma * laws_.normal.stiffness * r_eff * nij;
+                terms |= kAdhesion;
+            }
+        }
+        emit(i, buf.cand[k], terms, t);
     }
-    if (lanes.count) flush();
 }
 
 namespace {
@@ -346,6 +389,50 @@ template <bool Lower>
     if (terms & kMoment) torque += r * moment;
 }
 } // namespace
+
+void WearContacts::FrictionStream::add(ElementState& s, const FrictionBuffer& buf) {
+    WearContacts& c = owner;
+    const Vec3 none = Vec3::Zero();
+    // A pair's terms added to both of its elements.
+    const auto add_both = [&](Index i, Index cand, unsigned char terms, const PairTerms& pt) {
+        if (!terms) return;
+        const Index j = c.cand_j_[static_cast<size_t>(cand)];
+        add_terms<true>(terms, pt.normal, none, pt.adhesion, pt.moment, c.radius_[i], c.fc_[i],
+                        s.torque[i]);
+        add_terms<false>(terms, pt.normal, none, pt.adhesion, pt.moment, c.radius_[j], c.fc_[j],
+                         s.torque[j]);
+    };
+#if defined(__AVX2__)
+    if (!buf.sticky) {
+        // Without a sticky lane the block's forces go from the registers to the
+        // elements: the same additions in the same order as add_terms (f -= normal,
+        // torque += r * moment on i; f += normal, torque += r * moment on j), lane
+        // after lane, without the round trip through FrictionOut and PairTerms.
+        using namespace avx2;
+        const FrictionLanes& lanes = buf.lanes;
+        const FrictionRegs g =
+            friction_block_regs(row, lanes, s.x.data(), s.v.data(), s.w.data(), c.radius_.data());
+        if (!g.touching) return;
+        __m256d normal[4], moment[4];
+        rows(g.normal, normal);
+        rows(g.moment, moment);
+        for (int k = 0; k < lanes.count; ++k) {
+            if (!(g.touching & (1u << k))) continue;
+            const Index i = lanes.i[k], j = lanes.j[k];
+            double* fi = c.fc_[i].data();
+            double* ti = s.torque[i].data();
+            double* fj = c.fc_[j].data();
+            double* tj = s.torque[j].data();
+            store3(fi, avx2::sub(load3(fi), normal[k]));
+            store3(ti, avx2::add(load3(ti), mul(_mm256_set1_pd(c.radius_[i]), moment[k])));
+            store3(fj, avx2::add(load3(fj), normal[k]));
+            store3(tj, avx2::add(load3(tj), mul(_mm256_set1_pd(c.radius_[j]), moment[k])));
+        }
+        return;
+    }
+#endif
+    c.friction_emit(s, row, buf, add_both);
+}
 
 [[gnu::always_inline]] inline Vec3
 WearContacts::plane_force(const ElementState& s, Index i, const std::vector<unsigned char>& third) {
@@ -378,7 +465,7 @@ void WearContacts::first_pass(const ElementState& s, Index a, Index b,
         fc_[i] = plane_force(s, i, third);
     if (!pairs_) return;
     PairTerms t;
-    const auto keep = [&](Index c, unsigned char terms, const PairTerms& pt) {
+    const auto keep = [&](Index, Index c, unsigned char terms, const PairTerms& pt) {
         const auto e = static_cast<size_t>(c);
         term_[e] = terms;
         if (terms & kNormal) normal_term_[e] = pt.normal;
@@ -397,14 +484,67 @@ void WearContacts::first_pass(const ElementState& s, Index a, Index b,
             term_[static_cast<size_t>(c)] = 0;
         if (gone) continue;
         if (laws_.pair_friction) {
-            friction_pairs(s, i, cross, cand_offset_[row + 1], third, keep);
+            if (cross < cand_offset_[row + 1])
+                friction_pairs(s, i, cross, cand_offset_[row + 1], third, keep);
             continue;
         }
         for (Index c = cross; c < cand_offset_[row + 1]; ++c) {
             const unsigned char terms = pair_terms(s, i, c, third, beams, t);
-            if (terms) keep(c, terms, t);
+            if (terms) keep(i, c, terms, t);
         }
     }
+}
+
+void WearContacts::friction_rows(ElementState& s, Index a, Index b,
+                                 const std::vector<unsigned char>& third) {
+    const Vec3 none = Vec3::Zero();
+    // Pair friction's pairs within [a, b) stream through the law four at a time,
+    // across rows, in row order (each element's terms keep their order: its pairs
+    // with lower elements, then its own row). A row is finished (its pairs into
+    // later ranges from the buffers, then its sum into s.f) once every pair of the
+    // rows up to it has been added, at the next block or right away.
+    FrictionStream stream{*this, friction_row()};
+    FrictionBuffer buf;
+    std::vector<Index> waiting; // (per call: threads run this at once)
+    waiting.reserve(64);
+    const auto finish = [&](Index i) {
+        const auto row = static_cast<size_t>(i);
+        if (!removed(s.fixed[i]))
+            for (Index c = cross_[row]; c < cand_offset_[row + 1]; ++c) {
+                const auto e = static_cast<size_t>(c);
+                const unsigned char terms = term_[e];
+                if (terms)
+                    add_terms<true>(terms, normal_term_[e], none,
+                                    terms & kAdhesion ? adhesion_term_[e] : none, moment_term_[e],
+                                    radius_[i], fc_[i], s.torque[i]);
+            }
+        s.f[i] += fc_[i];
+    };
+    const auto block = [&](const FrictionBuffer& full) {
+        stream.add(s, full);
+        for (const Index r : waiting)
+            finish(r);
+        waiting.clear();
+    };
+    for (Index i = a; i < b; ++i) {
+        const auto row = static_cast<size_t>(i);
+        const Index end = cand_offset_[row + 1];
+        Index cross = cand_upper_[row];
+        if (cross < end && cand_j_[static_cast<size_t>(end) - 1] < b)
+            cross = end; // the whole row within the range (rows are sorted)
+        while (cross < end && cand_j_[static_cast<size_t>(cross)] < b)
+            ++cross;
+        cross_[row] = cross;
+        if (!removed(s.fixed[i]) && cand_upper_[row] < cross)
+            push_pairs(s, i, cand_upper_[row], cross, third, buf, block);
+        if (buf.lanes.count)
+            waiting.push_back(i);
+        else
+            finish(i);
+    }
+    if (buf.lanes.count) block(buf);
+    for (const Index r : waiting)
+        finish(r);
 }
 
 void WearContacts::second_pass(ElementState& s, Index a, Index b,
@@ -431,33 +571,14 @@ void WearContacts::second_pass(ElementState& s, Index a, Index b,
                     terms & kMoment ? moment_term_[e] : none, radius_[j], fc_[j], torque);
             }
         }
+    if (pairs_ && laws_.pair_friction) {
+        friction_rows(s, a, b, third);
+        return;
+    }
     PairTerms t;
     for (Index i = a; i < b; ++i) {
         const auto row = static_cast<size_t>(i);
-        if (pairs_ && !removed(s.fixed[i]) && laws_.pair_friction) {
-            Vec3& ti = s.torque[i];
-            const double ri = radius_[i];
-            Index cross = cand_upper_[row];
-            while (cross < cand_offset_[row + 1] && cand_j_[static_cast<size_t>(cross)] < b)
-                ++cross;
-            friction_pairs(s, i, cand_upper_[row], cross, third,
-                           [&](Index c, unsigned char terms, const PairTerms& pt) {
-                               if (!terms) return;
-                               const Index j = cand_j_[static_cast<size_t>(c)];
-                               add_terms<true>(terms, pt.normal, none, pt.adhesion, pt.moment, ri,
-                                               fc_[i], ti);
-                               add_terms<false>(terms, pt.normal, none, pt.adhesion, pt.moment,
-                                                radius_[j], fc_[j], s.torque[j]);
-                           });
-            for (Index c = cross; c < cand_offset_[row + 1]; ++c) {
-                const auto e = static_cast<size_t>(c);
-                const unsigned char terms = term_[e];
-                if (terms)
-                    add_terms<true>(terms, normal_term_[e], none,
-                                    terms & kAdhesion ? adhesion_term_[e] : none, moment_term_[e],
-                                    ri, fc_[i], ti);
-            }
-        } else if (pairs_ && !removed(s.fixed[i])) {
+        if (pairs_ && !removed(s.fixed[i])) {
             Vec3& ti = torques ? s.torque[i] : no_torque;
             const double ri = radius_[i];
             for (Index c = cand_upper_[row]; c < cand_offset_[row + 1]; ++c) {
@@ -499,6 +620,10 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
     };
     refresh();
     fc_.resize(static_cast<size_t>(n));
+    if (laws_.pair_friction) {
+        cross_.resize(static_cast<size_t>(n));
+        any_third_ = std::any_of(third.begin(), third.end(), [](unsigned char t) { return t; });
+    }
     worst_.assign(static_cast<size_t>(threads), 0.0);
     check_time_.assign(static_cast<size_t>(threads), 0.0);
     const auto cost = [&](Index i) { return row_cost(i); };

@@ -167,6 +167,35 @@ class WearContacts final : public core::StateOwner {
     template <class Emit>
     void friction_pairs(const ElementState& s, Index i, Index c0, Index c1,
                         const std::vector<unsigned char>& third, Emit&& emit);
+    /// Up to four pairs on their way to the law: the lanes, each lane's candidate,
+    /// and bit k of sticky set when lane k's pair can pull (adhesion with a
+    /// third-body element in it).
+    struct FrictionBuffer {
+        FrictionLanes lanes;
+        Index cand[4];
+        unsigned sticky = 0;
+    };
+    /// Row i's candidates [c0, c1) into buf (those clearly apart let go of their
+    /// springs and stay out), block(buf) each time it holds four.
+    template <class Block>
+    void push_pairs(const ElementState& s, Index i, Index c0, Index c1,
+                    const std::vector<unsigned char>& third, FrictionBuffer& buf, Block&& block);
+    FrictionRow friction_row() const;
+    /// One block through the law, emit(i, c, terms, t) per lane.
+    template <class Emit>
+    void friction_emit(const ElementState& s, const FrictionRow& row, const FrictionBuffer& buf,
+                       Emit&& emit);
+    /// Blocks whose pairs' terms go to both of their elements (the second pass).
+    struct FrictionStream {
+        WearContacts& owner;
+        FrictionRow row;
+        void add(ElementState& s, const FrictionBuffer& buf);
+    };
+    /// The second pass's rows [a, b) with pair friction.
+    void friction_rows(ElementState& s, Index a, Index b, const std::vector<unsigned char>& third);
+    /// Per row, its first candidate in a later range (friction_rows).
+    std::vector<Index> cross_;
+    bool any_third_ = true; ///< a third-body element in this call (pair friction)
     /// Per candidate of a pair's lower element, the pair's terms (PairTerms) for the
     /// pairs that cross from one thread's elements to another's. Allocated for the laws
     /// the scene has.

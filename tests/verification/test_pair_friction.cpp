@@ -156,33 +156,37 @@ TEST(PairFriction, ObliqueCollisionKeepsMomentumAndLosesEnergy) {
 // The four-lane kernel (mechanics/pair_friction_kernel.hpp) computes, lane by lane,
 // the scalar lane's operations in its order: the same bits for every output and
 // every advanced stretch, on random pairs that stick, slip, touch or not, and in
-// blocks of one to four. (Without AVX2 both are the scalar lane, and this checks
-// the block's bookkeeping.)
+// blocks of one to four whose pairs belong to one or two lower elements (a block
+// may span rows). (Without AVX2 both are the scalar lane, and this checks the
+// block's bookkeeping.)
 TEST(PairFriction, FourAtATimeMatchesOneAtATimeBitForBit) {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const auto vec = [&](double scale) -> Vec3 { return Vec3(u(rng), u(rng), u(rng)) * scale; };
     constexpr int kOthers = 9;
-    std::vector<Vec3> x(kOthers + 1), v(kOthers + 1), w(kOthers + 1);
-    std::vector<double> radius(kOthers + 1);
+    constexpr int kLower[2] = {0, kOthers + 1}; // the two lower elements
+    std::vector<Vec3> x(kOthers + 2), v(kOthers + 2), w(kOthers + 2);
+    std::vector<double> radius(kOthers + 2);
     long slipped = 0, stuck = 0, apart = 0;
     for (int trial = 0; trial < 20000; ++trial) {
-        const FrictionRow row{vec(1e-6), vec(0.1), vec(1e4),      kR * (1 + 0.2 * u(rng)),
-                              1e6,       2.857e5,  1.0 / 2.857e5, 1e-9};
-        x[0] = row.x, v[0] = row.v, w[0] = row.w, radius[0] = row.r;
+        const FrictionRow row{1e6, 2.857e5, 1.0 / 2.857e5, 1e-9};
+        for (const int i : kLower)
+            x[i] = vec(1e-6), v[i] = vec(0.1), w[i] = vec(1e4), radius[i] = kR * (1 + 0.2 * u(rng));
         std::vector<FrictionPair> pair(kOthers);
         std::vector<Vec3> stretch(kOthers), stretch_ref;
         FrictionLanes lanes;
         lanes.count = 1 + trial % 4;
         for (int k = 0; k < lanes.count; ++k) {
+            const int i = kLower[trial % 3 == 0 && u(rng) > 0 ? 1 : 0];
             const int j = 1 + static_cast<int>((u(rng) + 1) * 4.49);
             radius[j] = kR * (1 + 0.2 * u(rng));
             const Vec3 dir = vec(1.0).normalized();
-            x[j] = row.x + dir * (row.r + radius[j]) * (1 + 0.02 * u(rng));
+            x[j] = x[i] + dir * (radius[i] + radius[j]) * (1 + 0.02 * u(rng));
             v[j] = vec(0.1), w[j] = vec(1e4);
-            pair[k] = {row.r + radius[j] - 1e-9 * (1 + u(rng)), 1.0 / (row.r + radius[j]),
+            pair[k] = {radius[i] + radius[j] - 1e-9 * (1 + u(rng)), 1.0 / (radius[i] + radius[j]),
                        1e-6 * (1 + u(rng)), 5e-7 * (1 + u(rng))};
             stretch[k] = vec(1e-8);
+            lanes.i[k] = i;
             lanes.j[k] = j;
             lanes.pair[k] = &pair[k];
             lanes.mu[k] = 0.5 * (1 + u(rng));
@@ -194,10 +198,10 @@ TEST(PairFriction, FourAtATimeMatchesOneAtATimeBitForBit) {
         friction_block(row, lanes, x.data(), v.data(), w.data(), radius.data(), fast);
         ref.touching = 0;
         for (int k = 0; k < lanes.count; ++k) {
-            const Index j = lanes.j[k];
+            const Index i = lanes.i[k], j = lanes.j[k];
             const Vec3 before = stretch_ref[k];
-            friction_lane(row, x[j], v[j], w[j], radius[j], pair[k], lanes.mu[k], stretch_ref[k],
-                          ref, k);
+            friction_lane(row, {x[i], v[i], w[i], radius[i]}, {x[j], v[j], w[j], radius[j]},
+                          pair[k], lanes.mu[k], stretch_ref[k], ref, k);
             if (!(ref.touching & (1u << k)))
                 ++apart;
             else if (stretch_ref[k].norm() < before.norm())
