@@ -315,11 +315,24 @@ void MechanicsStage::step(long step, double t, const std::vector<unsigned char>&
     for (const PrescribedVelocity& v : velocities)
         v.apply(s, t - 0.5 * dt);
     update_load(t);
-    descent_before(third);
-    verlet.kick_drift(s, &load, &kernel_ranges());
-    forces(third, rest_tolerance_ > 0 && step % rest_interval_ == 0, true);
-    if (step == inject_nan_step_) s.f[s.size() / 2].x() = std::numeric_limits<double>::quiet_NaN();
-    verlet.kick(s, &kernel_ranges());
+    const bool check_rest = rest_tolerance_ > 0 && step % rest_interval_ == 0;
+    if (!beams && !descent && !damping && !check_rest && !s.oriented() &&
+        step != inject_nan_step_) {
+        // Contacts alone: the kick and drift, the forces and the second kick in the
+        // contact kernel's one parallel region, each thread on its own elements (one
+        // region a step instead of three; the same operations, the same bits).
+        const WearContacts::RangeWork work{
+            [&](Index from, Index to) { verlet.kick_drift_range(s, &load, from, to); },
+            [&](Index from, Index to) { verlet.kick_range(s, from, to); }};
+        contacts->add_forces(s, third, nullptr, work);
+    } else {
+        descent_before(third);
+        verlet.kick_drift(s, &load, &kernel_ranges());
+        forces(third, check_rest, true);
+        if (step == inject_nan_step_)
+            s.f[s.size() / 2].x() = std::numeric_limits<double>::quiet_NaN();
+        verlet.kick(s, &kernel_ranges());
+    }
     descent_after(step);
     if (settled_) {
         double f = 0.0;

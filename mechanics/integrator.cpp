@@ -244,17 +244,8 @@ void Integrator::kick_drift(ElementState& s, const std::vector<Vec3>* load,
                             const std::vector<Index>* ranges) const {
     const double dt = settings_.dt;
     if (!s.oriented()) { // nothing reads an orientation: none is turned
-        over_ranges(s.size(), ranges, 1, [&](Index from, Index to) {
-            for (Index i = from; i < to; ++i) {
-                half_kick(s, i);
-                double* x = s.x[i].data();
-                const double* v = s.v[i].data();
-                for (int c = 0; c < 3; ++c)
-                    x[c] += dt * v[c];
-                s.f[i] = load ? (*load)[i] : Vec3::Zero();
-                s.torque[i].setZero();
-            }
-        });
+        over_ranges(s.size(), ranges, 1,
+                    [&](Index from, Index to) { kick_drift_range(s, load, from, to); });
         return;
     }
     over_ranges(s.size(), ranges, 4, [&](Index from, Index to) {
@@ -288,11 +279,27 @@ void Integrator::kick_drift(ElementState& s, const std::vector<Vec3>* load,
     });
 }
 
+void Integrator::kick_drift_range(ElementState& s, const std::vector<Vec3>* load, Index from,
+                                  Index to) const {
+    const double dt = settings_.dt;
+    for (Index i = from; i < to; ++i) {
+        half_kick(s, i);
+        double* x = s.x[i].data();
+        const double* v = s.v[i].data();
+        for (int c = 0; c < 3; ++c)
+            x[c] += dt * v[c];
+        s.f[i] = load ? (*load)[i] : Vec3::Zero();
+        s.torque[i].setZero();
+    }
+}
+
+void Integrator::kick_range(ElementState& s, Index from, Index to) const {
+    for (Index i = from; i < to; ++i)
+        half_kick(s, i);
+}
+
 void Integrator::kick(ElementState& s, const std::vector<Index>* ranges) const {
-    over_ranges(s.size(), ranges, 1, [&](Index from, Index to) {
-        for (Index i = from; i < to; ++i)
-            half_kick(s, i);
-    });
+    over_ranges(s.size(), ranges, 1, [&](Index from, Index to) { kick_range(s, from, to); });
 }
 
 void clear_forces(ElementState& s) {

@@ -57,6 +57,11 @@ class Integrator {
                     const std::vector<Index>* ranges = nullptr) const;
     /// Second half kick with the new forces.
     void kick(ElementState& s, const std::vector<Index>* ranges = nullptr) const;
+    /// kick_drift and kick on elements [from, to) only, for a caller that runs them
+    /// inside its own parallel region (a state without orientations only).
+    void kick_drift_range(ElementState& s, const std::vector<Vec3>* load, Index from,
+                          Index to) const;
+    void kick_range(ElementState& s, Index from, Index to) const;
 
   private:
     /// Applies damping and the fixed degrees of freedom to the half kick of element i.

@@ -609,14 +609,33 @@ void WearContacts::second_pass(ElementState& s, Index a, Index b,
 
 void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>& third,
                               const CohesiveBeams* beams) {
+    add_forces(s, third, beams, nullptr);
+}
+
+void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>& third,
+                              const CohesiveBeams* beams, const RangeWork& work) {
+    add_forces(s, third, beams, &work);
+}
+
+void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>& third,
+                              const CohesiveBeams* beams, const RangeWork* work) {
     const Index n = s.size();
     const int threads = omp_get_max_threads();
     if (shares_.threads() != threads) shares_ = core::ThreadShares(threads);
-    if (pairs_ && x_at_build_.size() != s.x.size()) renew_list(s, beams); // the first list
+    const bool first_list = pairs_ && x_at_build_.size() != s.x.size();
+    const auto stale_candidates = [&] {
+        return pairs_ && (cand_version_ < 0 || cand_beams_ != beams ||
+                          (beams && beams->broken_version() != cand_version_));
+    };
+    // A list or candidates found now read the positions: the work before first.
+    bool before_done = false;
+    if (work && (first_list || stale_candidates())) {
+        work->before(0, n);
+        before_done = true;
+    }
+    if (first_list) renew_list(s, beams);
     const auto refresh = [&] {
-        if (pairs_ && (cand_version_ < 0 || cand_beams_ != beams ||
-                       (beams && beams->broken_version() != cand_version_)))
-            find_candidates(s, beams);
+        if (stale_candidates()) find_candidates(s, beams);
     };
     refresh();
     fc_.resize(static_cast<size_t>(n));
@@ -638,6 +657,9 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
 #pragma omp parallel num_threads(threads)
         {
             const int nt = omp_get_num_threads(), me = omp_get_thread_num();
+            if (work && !before_done)
+                for (int t = me; t < threads; t += nt)
+                    work->before(first(t), first(t + 1));
             if (check) {
                 for (int t = me; t < threads; t += nt) {
                     const double start = omp_get_wtime();
@@ -666,11 +688,13 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
                     second_pass(s, first(t), first(t + 1), third, beams);
                     shares_.record(t,
                                    check_time_[static_cast<size_t>(t)] + omp_get_wtime() - start);
+                    if (work) work->after(first(t), first(t + 1));
                 }
             }
         }
     };
     pass(pairs_);
+    before_done = true;
     if (stale) {
         renew_list(s, beams);
         refresh();

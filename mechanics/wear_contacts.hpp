@@ -19,6 +19,7 @@
 #include "mechanics/contact_laws.hpp"
 #include "mechanics/pair_friction_kernel.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace abrade::mechanics {
@@ -30,6 +31,23 @@ class WearContacts final : public core::StateOwner {
     /// third: 1 for third-body elements. beams: to skip bonded pairs (may be null).
     void add_forces(ElementState& s, const std::vector<unsigned char>& third,
                     const CohesiveBeams* beams);
+    /// Work on each thread's own elements [from, to) just before the forces (the
+    /// integrator's kick and drift) and just after them (its second kick), inside the
+    /// kernel's parallel region: one region a step instead of three. Each thread's
+    /// elements receive all their terms from that thread, so `after` needs no
+    /// barrier; `before` must leave every element's position final before the
+    /// pairs are read.
+    struct RangeWork {
+        std::function<void(Index, Index)> before, after;
+    };
+    void add_forces(ElementState& s, const std::vector<unsigned char>& third,
+                    const CohesiveBeams* beams, const RangeWork& work);
+
+  private:
+    void add_forces(ElementState& s, const std::vector<unsigned char>& third,
+                    const CohesiveBeams* beams, const RangeWork* work);
+
+  public:
     /// Normal force of each element on the workpiece at the last add_forces (N).
     const std::vector<double>& plane_normal_force() const { return plane_fn_; }
     /// Power of the friction the planes apply to each element at the last add_forces,

@@ -166,13 +166,24 @@ static void BM_PairFrictionUnbonded(benchmark::State& state) {
     contacts.set_time_step(verlet.settings().dt);
     contacts.add_forces(s, third, nullptr);
     const auto touching = static_cast<double>(contacts.touching_pairs(s, nullptr).size());
-    const bool whole = state.range(1) != 0;
+    // step 0: the contact forces alone; 1: the whole step, the integrator in its own
+    // parallel regions; 2: the whole step in the kernel's one region (as a scene
+    // without beams runs it).
+    const bool whole = state.range(1) == 1;
+    const bool fused = state.range(1) == 2;
+    const WearContacts::RangeWork work{
+        [&](Index from, Index to) { verlet.kick_drift_range(s, nullptr, from, to); },
+        [&](Index from, Index to) { verlet.kick_range(s, from, to); }};
     std::vector<Index> ranges;
     for (auto _ : state) {
-        contacts.element_ranges(ranges);
-        if (whole) verlet.kick_drift(s, nullptr, &ranges);
-        contacts.add_forces(s, third, nullptr);
-        if (whole) verlet.kick(s, &ranges);
+        if (fused) {
+            contacts.add_forces(s, third, nullptr, work);
+        } else {
+            contacts.element_ranges(ranges);
+            if (whole) verlet.kick_drift(s, nullptr, &ranges);
+            contacts.add_forces(s, third, nullptr);
+            if (whole) verlet.kick(s, &ranges);
+        }
         benchmark::DoNotOptimize(s.f.data());
     }
     const double n = touching * static_cast<double>(state.iterations());
@@ -181,7 +192,7 @@ static void BM_PairFrictionUnbonded(benchmark::State& state) {
     state.counters["pair_updates_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PairFrictionUnbonded)
-    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgsProduct({{1, 2}, {0, 1, 2}})
     ->ArgNames({"threads", "step"})
     ->UseRealTime()
     ->ComputeStatistics("min", fastest);

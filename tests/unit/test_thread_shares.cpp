@@ -4,6 +4,7 @@
 #include "core/packing.hpp"
 #include "core/thread_shares.hpp"
 #include "mechanics/cohesive_beams.hpp"
+#include "mechanics/integrator.hpp"
 #include "mechanics/wear_contacts.hpp"
 
 #include <gtest/gtest.h>
@@ -181,5 +182,76 @@ TEST(ThreadShares, PairFrictionDoesNotDependOnTheSplit) {
         for (size_t k = 0; k < a.size(); ++k)
             EXPECT_TRUE(a[k].i == b[k].i && a[k].j == b[k].j && a[k].stretch == b[k].stretch) << k;
     }
+    omp_set_num_threads(1);
+}
+
+// A scene without beams runs the integrator's kick and drift and its second kick
+// inside the contact kernel's parallel region (WearContacts::RangeWork): the same
+// positions, velocities, angular velocities, forces and springs, bit for bit, as
+// the three regions one after another, on one thread and on two with uneven
+// splits, over steps that move the elements and grow the friction history.
+TEST(ThreadShares, OneRegionStepMatchesThreeRegions) {
+    const core::Body body = small_body();
+    ElementState s = disturbed(body);
+    s.drop_orientations();
+    for (Index i = 0; i < s.size(); ++i) {
+        s.v[i] =
+            Vec3(0.3 * static_cast<double>(i % 5) - 0.6, 0.2, -0.1 * static_cast<double>(i % 3));
+        s.w[i] = Vec3(1e3 * static_cast<double>(i % 7), -2e3, 5e2 * static_cast<double>(i % 3));
+    }
+    std::vector<unsigned char> third(static_cast<size_t>(s.size()), 0);
+    for (Index i = 0; i < s.size(); i += 5)
+        third[static_cast<size_t>(i)] = 1;
+    ContactLaws laws = ContactLaws::all();
+    laws.pair_friction = PairFriction();
+    const double dt = 1e-9;
+    const Integrator verlet(s, {dt, 0.0});
+    const std::vector<Vec3> load(static_cast<size_t>(s.size()), Vec3(0.0, 0.0, -1e-3));
+    const auto run = [&](const std::vector<double>& split, bool fused) {
+        WearContacts c(body.elements.radius, laws);
+        c.set_time_step(dt);
+        if (split.size() > 1) c.set_thread_shares(split);
+        ElementState e = s;
+        const WearContacts::RangeWork work{
+            [&](Index from, Index to) { verlet.kick_drift_range(e, &load, from, to); },
+            [&](Index from, Index to) { verlet.kick_range(e, from, to); }};
+        std::vector<Index> ranges;
+        for (int k = 0; k < 20; ++k) {
+            if (fused) {
+                c.add_forces(e, third, nullptr, work);
+            } else {
+                c.element_ranges(ranges);
+                verlet.kick_drift(e, &load, &ranges);
+                c.add_forces(e, third, nullptr);
+                verlet.kick(e, &ranges);
+            }
+        }
+        return std::make_pair(e, c.shears());
+    };
+    omp_set_num_threads(1);
+    const auto [ref, ref_shears] = run({1.0}, false);
+    ASSERT_FALSE(ref_shears.empty());
+    Index moved = 0;
+    for (Index i = 0; i < s.size(); ++i)
+        moved += ref.x[i] != s.x[i] ? 1 : 0;
+    ASSERT_EQ(moved, s.size());
+    const auto same = [&](const std::pair<ElementState, std::vector<WearContacts::Shear>>& r,
+                          const char* what) {
+        EXPECT_EQ(r.first.x, ref.x) << what;
+        EXPECT_EQ(r.first.v, ref.v) << what;
+        EXPECT_EQ(r.first.w, ref.w) << what;
+        EXPECT_EQ(r.first.f, ref.f) << what;
+        EXPECT_EQ(r.first.torque, ref.torque) << what;
+        ASSERT_EQ(r.second.size(), ref_shears.size()) << what;
+        for (size_t k = 0; k < ref_shears.size(); ++k)
+            EXPECT_TRUE(r.second[k].i == ref_shears[k].i && r.second[k].j == ref_shears[k].j &&
+                        r.second[k].stretch == ref_shears[k].stretch)
+                << what << " " << k;
+    };
+    same(run({1.0}, true), "one thread, one region");
+    omp_set_num_threads(2);
+    same(run({0.5, 0.5}, true), "two threads, even");
+    same(run({0.2, 0.8}, true), "two threads, 0.2 / 0.8");
+    same(run({0.95, 0.05}, true), "two threads, 0.95 / 0.05");
     omp_set_num_threads(1);
 }
