@@ -139,18 +139,35 @@ TEST(ThreadShares, ContactForcesDoNotDependOnTheSplit) {
     omp_set_num_threads(1);
 }
 
+namespace {
+// Pair friction's scenes: the disturbed packing spinning, every fifth element
+// third body, and the laws with pair friction.
+ElementState spinning(const core::Body& body) {
+    ElementState s = disturbed(body);
+    for (Index i = 0; i < s.size(); ++i)
+        s.w[i] = Vec3(1e3 * static_cast<double>(i % 7), -2e3, 5e2 * static_cast<double>(i % 3));
+    return s;
+}
+std::vector<unsigned char> every_fifth(const ElementState& s) {
+    std::vector<unsigned char> third(static_cast<size_t>(s.size()), 0);
+    for (Index i = 0; i < s.size(); i += 5)
+        third[static_cast<size_t>(i)] = 1;
+    return third;
+}
+ContactLaws with_pair_friction() {
+    ContactLaws laws = ContactLaws::all();
+    laws.pair_friction = PairFriction();
+    return laws;
+}
+} // namespace
+
 // Pair friction: forces, torques and every friction spring's stretch after a few
 // evaluations (the history grows) are the same bits on any split.
 TEST(ThreadShares, PairFrictionDoesNotDependOnTheSplit) {
     const core::Body body = small_body();
-    ElementState s = disturbed(body);
-    for (Index i = 0; i < s.size(); ++i)
-        s.w[i] = Vec3(1e3 * static_cast<double>(i % 7), -2e3, 5e2 * static_cast<double>(i % 3));
-    std::vector<unsigned char> third(static_cast<size_t>(s.size()), 0);
-    for (Index i = 0; i < s.size(); i += 5)
-        third[static_cast<size_t>(i)] = 1;
-    ContactLaws laws = ContactLaws::all();
-    laws.pair_friction = PairFriction();
+    const ElementState s = spinning(body);
+    const std::vector<unsigned char> third = every_fifth(s);
+    const ContactLaws laws = with_pair_friction();
     const auto evaluate = [&](WearContacts& c) {
         c.set_time_step(1e-9);
         ElementState e = s;
@@ -192,18 +209,13 @@ TEST(ThreadShares, PairFrictionDoesNotDependOnTheSplit) {
 // splits, over steps that move the elements and grow the friction history.
 TEST(ThreadShares, OneRegionStepMatchesThreeRegions) {
     const core::Body body = small_body();
-    ElementState s = disturbed(body);
+    ElementState s = spinning(body);
     s.drop_orientations();
-    for (Index i = 0; i < s.size(); ++i) {
+    for (Index i = 0; i < s.size(); ++i)
         s.v[i] =
             Vec3(0.3 * static_cast<double>(i % 5) - 0.6, 0.2, -0.1 * static_cast<double>(i % 3));
-        s.w[i] = Vec3(1e3 * static_cast<double>(i % 7), -2e3, 5e2 * static_cast<double>(i % 3));
-    }
-    std::vector<unsigned char> third(static_cast<size_t>(s.size()), 0);
-    for (Index i = 0; i < s.size(); i += 5)
-        third[static_cast<size_t>(i)] = 1;
-    ContactLaws laws = ContactLaws::all();
-    laws.pair_friction = PairFriction();
+    const std::vector<unsigned char> third = every_fifth(s);
+    const ContactLaws laws = with_pair_friction();
     const double dt = 1e-9;
     const Integrator verlet(s, {dt, 0.0});
     const std::vector<Vec3> load(static_cast<size_t>(s.size()), Vec3(0.0, 0.0, -1e-3));
