@@ -1,7 +1,7 @@
 #pragma once
 // Pair friction's law (contact_laws.hpp: normal spring-dashpot, tangential spring
-// with history, Coulomb limit, torques) on up to four pairs of one lower element at
-// once. The scalar lane is the reference; with AVX2 the four lanes run in vector
+// with history, Coulomb limit, torques) on up to four pairs at once (of one row or
+// several). The scalar lane is the reference; with AVX2 the four lanes run in vector
 // registers, lane by lane the scalar operations in the same order (no fused
 // multiply-adds: the build sets -ffp-contract=off), so both give the same bits
 // (test PairFriction.FourAtATimeMatchesOneAtATimeBitForBit). Every pair friction
