@@ -57,12 +57,20 @@ inline void store3(double* p, __m256d a) {
     _mm_store_sd(p + 2, _mm256_extractf128_pd(a, 1));
 }
 
-/// The four doubles base[index[0..3]]. (The masked form with a zero source:
-/// GCC 12 warns on the plain one's undefined source.)
-inline __m256d gather(const double* base, __m128i index) {
-    const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-    return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, index, all, 8);
-}
+/// Rows r[0..3] of four doubles as columns: c[k] holds r[0][k] .. r[3][k]. (Loads
+/// and shuffles: on the AMD Zen 5 this runs on, the gathers they replace took
+/// 70 % of the beam kernel.)
+struct Columns {
+    __m256d c[4];
+    Columns(__m256d r0, __m256d r1, __m256d r2, __m256d r3) {
+        const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
+        const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+        c[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+        c[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+        c[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+        c[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+    }
+};
 
 } // namespace abrade::mechanics::avx2
 #endif

@@ -403,28 +403,30 @@ void CohesiveBeams::loads_of_four(const ElementState& s, Index k0, Load* out,
     static_assert(sizeof(Hot) == 64 && offsetof(Hot, l0) == 8 && offsetof(Hot, a) == 40);
     static_assert(sizeof(Vec3) == 24 && sizeof(Quat) == 32);
     const Hot* h = &hot_[k0];
-    const __m128i ii = _mm_set_epi32(h[3].i, h[2].i, h[1].i, h[0].i);
-    const __m128i jj = _mm_set_epi32(h[3].j, h[2].j, h[1].j, h[0].j);
-    const double* xb = s.x.data()->data();
-    const double* qb = s.q.data()->coeffs().data(); // x, y, z, w
-    const __m128i xi = _mm_add_epi32(_mm_add_epi32(ii, ii), ii);
-    const __m128i xj = _mm_add_epi32(_mm_add_epi32(jj, jj), jj);
-    const __m128i qi = _mm_slli_epi32(ii, 2), qj = _mm_slli_epi32(jj, 2);
-    const double* hb = reinterpret_cast<const double*>(h);
-    const __m128i hs = _mm_set_epi32(24, 16, 8, 0); // one Hot is eight doubles
-    const __m256d l0 = gather(hb + 1, hs), ea = gather(hb + 2, hs);
-    const __m256d two_ei = gather(hb + 3, hs), gj = gather(hb + 4, hs);
-    const V3 a{gather(hb + 5, hs), gather(hb + 6, hs), gather(hb + 7, hs)};
+    // One Hot is eight doubles: (i and j, l0, EA, 2 EI) and (GJ, a).
+    const auto row = [&](int l, int half) {
+        return _mm256_loadu_pd(reinterpret_cast<const double*>(&h[l]) + 4 * half);
+    };
+    const Columns lo(row(0, 0), row(1, 0), row(2, 0), row(3, 0));
+    const Columns hi(row(0, 1), row(1, 1), row(2, 1), row(3, 1));
+    const __m256d l0 = lo.c[1], ea = lo.c[2], two_ei = lo.c[3], gj = hi.c[0];
+    const V3 a{hi.c[1], hi.c[2], hi.c[3]};
 
-    const V3 d{sub(gather(xb, xj), gather(xb, xi)), sub(gather(xb + 1, xj), gather(xb + 1, xi)),
-               sub(gather(xb + 2, xj), gather(xb + 2, xi))};
+    const auto x_of = [&](Index e) { return load3(s.x[static_cast<size_t>(e)].data()); };
+    const Columns xi(x_of(h[0].i), x_of(h[1].i), x_of(h[2].i), x_of(h[3].i));
+    const Columns xj(x_of(h[0].j), x_of(h[1].j), x_of(h[2].j), x_of(h[3].j));
+    const V3 d{sub(xj.c[0], xi.c[0]), sub(xj.c[1], xi.c[1]), sub(xj.c[2], xi.c[2])};
     const __m256d len = _mm256_sqrt_pd(dot(d, d));
     const V3 n{div(d.x, len), div(d.y, len), div(d.z, len)};
     const __m256d axial = mul(ea, div(sub(len, l0), l0));
 
-    const V3 qiv{gather(qb, qi), gather(qb + 1, qi), gather(qb + 2, qi)};
-    const V3 qjv{gather(qb, qj), gather(qb + 1, qj), gather(qb + 2, qj)};
-    const __m256d qiw = gather(qb + 3, qi), qjw = gather(qb + 3, qj);
+    const auto q_of = [&](Index e) {
+        return _mm256_loadu_pd(s.q[static_cast<size_t>(e)].coeffs().data()); // x, y, z, w
+    };
+    const Columns qi(q_of(h[0].i), q_of(h[1].i), q_of(h[2].i), q_of(h[3].i));
+    const Columns qj(q_of(h[0].j), q_of(h[1].j), q_of(h[2].j), q_of(h[3].j));
+    const V3 qiv{qi.c[0], qi.c[1], qi.c[2]}, qjv{qj.c[0], qj.c[1], qj.c[2]};
+    const __m256d qiw = qi.c[3], qjw = qj.c[3];
     const V3 phi_i = cross(n, rotate(qiv, qiw, a)), phi_j = cross(n, rotate(qjv, qjw, a));
     const __m256d nkb = neg(div(two_ei, len)), two = _mm256_set1_pd(2.0);
     const V3 mi{mul(nkb, add(mul(two, phi_i.x), phi_j.x)),
