@@ -324,7 +324,7 @@ void MechanicsStage::step(long step, double t, const std::vector<unsigned char>&
         const WearContacts::RangeWork work{
             [&](Index from, Index to) { verlet.kick_drift_range(s, &load, from, to); },
             [&](Index from, Index to) { verlet.kick_range(s, from, to); }};
-        contacts->add_forces(s, third, nullptr, work);
+        contacts->add_forces(s, third, nullptr, &work);
     } else {
         descent_before(third);
         verlet.kick_drift(s, &load, &kernel_ranges());

@@ -5,7 +5,6 @@
 namespace abrade::mechanics {
 
 double Damping::apply(ElementState& s, const DampingFrame* frame) const {
-    auto sign = [](double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; };
     const auto m = static_cast<Index>(set.size());
     power_.resize(set.size());
 #pragma omp parallel for schedule(static)
@@ -23,11 +22,11 @@ double Damping::apply(ElementState& s, const DampingFrame* frame) const {
             if (held & (FixX << a))
                 df[a] = 0.0;
             else
-                df[a] -= local * std::abs(s.f[i][a]) * sign(v[a]);
+                df[a] -= local * std::abs(s.f[i][a]) * sign_of(v[a]);
             if (held & FixRotation)
                 dm[a] = 0.0;
             else
-                dm[a] -= local * std::abs(s.torque[i][a]) * sign(s.w[i][a]);
+                dm[a] -= local * std::abs(s.torque[i][a]) * sign_of(s.w[i][a]);
         }
         s.f[i] += df;
         s.torque[i] += dm;

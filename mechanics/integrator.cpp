@@ -32,10 +32,9 @@ inline void Integrator::half_kick(ElementState& s, Index i) const {
     double* w = s.w[i].data();
     double f[3] = {force[0], force[1], force[2]}, t[3] = {moment[0], moment[1], moment[2]};
     if (damping > 0) {
-        const auto sign = [](double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; };
         for (int a = 0; a < 3; ++a) {
-            f[a] -= damping * std::abs(f[a]) * sign(v[a]);
-            t[a] -= damping * std::abs(t[a]) * sign(w[a]);
+            f[a] -= damping * std::abs(f[a]) * sign_of(v[a]);
+            t[a] -= damping * std::abs(t[a]) * sign_of(w[a]);
         }
     }
     const unsigned char fx = s.fixed[i];

@@ -390,16 +390,15 @@ template <bool Lower>
 }
 } // namespace
 
-void WearContacts::FrictionStream::add(ElementState& s, const FrictionBuffer& buf) {
-    WearContacts& c = owner;
+void WearContacts::add_block(ElementState& s, const FrictionRow& row, const FrictionBuffer& buf) {
     const Vec3 none = Vec3::Zero();
     // A pair's terms added to both of its elements.
     const auto add_both = [&](Index i, Index cand, unsigned char terms, const PairTerms& pt) {
         if (!terms) return;
-        const Index j = c.cand_j_[static_cast<size_t>(cand)];
-        add_terms<true>(terms, pt.normal, none, pt.adhesion, pt.moment, c.radius_[i], c.fc_[i],
+        const Index j = cand_j_[static_cast<size_t>(cand)];
+        add_terms<true>(terms, pt.normal, none, pt.adhesion, pt.moment, radius_[i], fc_[i],
                         s.torque[i]);
-        add_terms<false>(terms, pt.normal, none, pt.adhesion, pt.moment, c.radius_[j], c.fc_[j],
+        add_terms<false>(terms, pt.normal, none, pt.adhesion, pt.moment, radius_[j], fc_[j],
                          s.torque[j]);
     };
 #if defined(__AVX2__)
@@ -411,7 +410,7 @@ void WearContacts::FrictionStream::add(ElementState& s, const FrictionBuffer& bu
         using namespace avx2;
         const FrictionLanes& lanes = buf.lanes;
         const FrictionRegs g =
-            friction_block_regs(row, lanes, s.x.data(), s.v.data(), s.w.data(), c.radius_.data());
+            friction_block_regs(row, lanes, s.x.data(), s.v.data(), s.w.data(), radius_.data());
         if (!g.touching) return;
         __m256d normal[4], moment[4];
         rows(g.normal, normal);
@@ -419,19 +418,19 @@ void WearContacts::FrictionStream::add(ElementState& s, const FrictionBuffer& bu
         for (int k = 0; k < lanes.count; ++k) {
             if (!(g.touching & (1u << k))) continue;
             const Index i = lanes.i[k], j = lanes.j[k];
-            double* fi = c.fc_[i].data();
+            double* fi = fc_[i].data();
             double* ti = s.torque[i].data();
-            double* fj = c.fc_[j].data();
+            double* fj = fc_[j].data();
             double* tj = s.torque[j].data();
             store3(fi, avx2::sub(load3(fi), normal[k]));
-            store3(ti, avx2::add(load3(ti), mul(_mm256_set1_pd(c.radius_[i]), moment[k])));
+            store3(ti, avx2::add(load3(ti), mul(_mm256_set1_pd(radius_[i]), moment[k])));
             store3(fj, avx2::add(load3(fj), normal[k]));
-            store3(tj, avx2::add(load3(tj), mul(_mm256_set1_pd(c.radius_[j]), moment[k])));
+            store3(tj, avx2::add(load3(tj), mul(_mm256_set1_pd(radius_[j]), moment[k])));
         }
         return;
     }
 #endif
-    c.friction_emit(s, row, buf, add_both);
+    friction_emit(s, row, buf, add_both);
 }
 
 [[gnu::always_inline]] inline Vec3
@@ -503,7 +502,7 @@ void WearContacts::friction_rows(ElementState& s, Index a, Index b,
     // with lower elements, then its own row). A row is finished (its pairs into
     // later ranges from the buffers, then its sum into s.f) once every pair of the
     // rows up to it has been added, at the next block or right away.
-    FrictionStream stream{*this, friction_row()};
+    const FrictionRow law = friction_row();
     FrictionBuffer buf;
     std::vector<Index> waiting; // (per call: threads run this at once)
     waiting.reserve(64);
@@ -521,7 +520,7 @@ void WearContacts::friction_rows(ElementState& s, Index a, Index b,
         s.f[i] += fc_[i];
     };
     const auto block = [&](const FrictionBuffer& full) {
-        stream.add(s, full);
+        add_block(s, law, full);
         for (const Index r : waiting)
             finish(r);
         waiting.clear();
@@ -605,16 +604,6 @@ void WearContacts::second_pass(ElementState& s, Index a, Index b,
         // Every term of element i is in: the lower ones came before.
         s.f[i] += fc_[i];
     }
-}
-
-void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>& third,
-                              const CohesiveBeams* beams) {
-    add_forces(s, third, beams, nullptr);
-}
-
-void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>& third,
-                              const CohesiveBeams* beams, const RangeWork& work) {
-    add_forces(s, third, beams, &work);
 }
 
 void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>& third,

@@ -27,10 +27,6 @@ namespace abrade::mechanics {
 class WearContacts final : public core::StateOwner {
   public:
     WearContacts(std::vector<double> radius, ContactLaws laws);
-    /// Adds contact forces into s.f (and torques, from pair friction only).
-    /// third: 1 for third-body elements. beams: to skip bonded pairs (may be null).
-    void add_forces(ElementState& s, const std::vector<unsigned char>& third,
-                    const CohesiveBeams* beams);
     /// Work on each thread's own elements [from, to) just before the forces (the
     /// integrator's kick and drift) and just after them (its second kick), inside the
     /// kernel's parallel region: one region a step instead of three. Each thread's
@@ -40,14 +36,11 @@ class WearContacts final : public core::StateOwner {
     struct RangeWork {
         std::function<void(Index, Index)> before, after;
     };
+    /// Adds contact forces into s.f (and torques, from pair friction only).
+    /// third: 1 for third-body elements. beams: to skip bonded pairs (may be null).
+    /// work: run around the forces on each thread's elements (may be null).
     void add_forces(ElementState& s, const std::vector<unsigned char>& third,
-                    const CohesiveBeams* beams, const RangeWork& work);
-
-  private:
-    void add_forces(ElementState& s, const std::vector<unsigned char>& third,
-                    const CohesiveBeams* beams, const RangeWork* work);
-
-  public:
+                    const CohesiveBeams* beams, const RangeWork* work = nullptr);
     /// Normal force of each element on the workpiece at the last add_forces (N).
     const std::vector<double>& plane_normal_force() const { return plane_fn_; }
     /// Power of the friction the planes apply to each element at the last add_forces,
@@ -203,12 +196,8 @@ class WearContacts final : public core::StateOwner {
     template <class Emit>
     void friction_emit(const ElementState& s, const FrictionRow& row, const FrictionBuffer& buf,
                        Emit&& emit);
-    /// Blocks whose pairs' terms go to both of their elements (the second pass).
-    struct FrictionStream {
-        WearContacts& owner;
-        FrictionRow row;
-        void add(ElementState& s, const FrictionBuffer& buf);
-    };
+    /// A block whose pairs' terms go to both of their elements (the second pass).
+    void add_block(ElementState& s, const FrictionRow& row, const FrictionBuffer& buf);
     /// The second pass's rows [a, b) with pair friction.
     void friction_rows(ElementState& s, Index a, Index b, const std::vector<unsigned char>& third);
     /// Per row, its first candidate in a later range (friction_rows).

@@ -177,7 +177,7 @@ static void BM_PairFrictionUnbonded(benchmark::State& state) {
     std::vector<Index> ranges;
     for (auto _ : state) {
         if (fused) {
-            contacts.add_forces(s, third, nullptr, work);
+            contacts.add_forces(s, third, nullptr, &work);
         } else {
             contacts.element_ranges(ranges);
             if (whole) verlet.kick_drift(s, nullptr, &ranges);

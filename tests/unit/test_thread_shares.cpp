@@ -230,7 +230,7 @@ TEST(ThreadShares, OneRegionStepMatchesThreeRegions) {
         std::vector<Index> ranges;
         for (int k = 0; k < 20; ++k) {
             if (fused) {
-                c.add_forces(e, third, nullptr, work);
+                c.add_forces(e, third, nullptr, &work);
             } else {
                 c.element_ranges(ranges);
                 verlet.kick_drift(e, &load, &ranges);
