@@ -6,7 +6,7 @@
 #include <omp.h>
 
 #if defined(__AVX2__)
-#include <immintrin.h>
+#include "mechanics/beam_kernel_avx2.hpp"
 #endif
 
 namespace abrade::mechanics {
@@ -250,6 +250,12 @@ void Integrator::kick_drift(ElementState& s, const std::vector<Vec3>* load,
     over_ranges(s.size(), ranges, 4, [&](Index from, Index to) {
         for (Index first = from; first < to; first += 4) {
             const Index count = std::min<Index>(4, to - first);
+#if defined(__AVX2__)
+            if (count == 4 && settings_.local_damping <= 0) {
+                kick_drift_turn_four(s, load, first);
+                continue;
+            }
+#endif
             FourTurns four{};
             four.qw[0] = four.qw[1] = four.qw[2] = four.qw[3] = 1.0;
             for (Index k = 0; k < count; ++k) {
@@ -277,6 +283,58 @@ void Integrator::kick_drift(ElementState& s, const std::vector<Vec3>* load,
         }
     });
 }
+
+#if defined(__AVX2__)
+// The loop above on four elements without local damping, each element's three
+// components in one register: lane by lane the same operations (v + h/m f, x + dt v,
+// dt w), the held components kept by a blend, the rotation vectors and orientations
+// turned to FourTurns' columns and back by transposes. The same bits (tests
+// Integrator.*); the scalar loop moved each component through memory.
+void Integrator::kick_drift_turn_four(ElementState& s, const std::vector<Vec3>* load,
+                                      Index first) const {
+    using namespace avx2;
+    const __m256d dt = _mm256_set1_pd(settings_.dt);
+    __m256d angle[4], orientation[4];
+    for (int k = 0; k < 4; ++k) {
+        const Index i = first + k;
+        const unsigned char fx = s.fixed[i];
+        const __m256d held = _mm256_castsi256_pd(_mm256_set_epi64x(
+            -static_cast<long long>((fx & FixZ) != 0), -static_cast<long long>((fx & FixZ) != 0),
+            -static_cast<long long>((fx & FixY) != 0), -static_cast<long long>((fx & FixX) != 0)));
+        double* v = s.v[i].data();
+        double* w = s.w[i].data();
+        double* x = s.x[i].data();
+        const __m256d v0 = load3(v);
+        const __m256d v1 = _mm256_blendv_pd(
+            add(v0, mul(_mm256_set1_pd(kick_per_mass_[i]), load3(s.f[i].data()))), v0, held);
+        store3(v, v1);
+        __m256d w1 = load3(w);
+        if (!(fx & FixRotation))
+            w1 = add(w1, mul(_mm256_set1_pd(kick_per_inertia_[i]), load3(s.torque[i].data())));
+        store3(w, w1);
+        store3(x, add(load3(x), mul(dt, v1)));
+        angle[k] = mul(dt, w1);
+        orientation[k] = _mm256_loadu_pd(s.q[i].coeffs().data()); // x, y, z, w
+        store3(s.f[i].data(), load ? load3((*load)[i].data()) : _mm256_setzero_pd());
+        store3(s.torque[i].data(), _mm256_setzero_pd());
+    }
+    FourTurns four;
+    const Columns a(angle[0], angle[1], angle[2], angle[3]);
+    const Columns q(orientation[0], orientation[1], orientation[2], orientation[3]);
+    _mm256_storeu_pd(four.ax, a.c[0]);
+    _mm256_storeu_pd(four.ay, a.c[1]);
+    _mm256_storeu_pd(four.az, a.c[2]);
+    _mm256_storeu_pd(four.qx, q.c[0]);
+    _mm256_storeu_pd(four.qy, q.c[1]);
+    _mm256_storeu_pd(four.qz, q.c[2]);
+    _mm256_storeu_pd(four.qw, q.c[3]);
+    four.turn(settings_.rotation);
+    const Columns back(_mm256_loadu_pd(four.qx), _mm256_loadu_pd(four.qy), _mm256_loadu_pd(four.qz),
+                       _mm256_loadu_pd(four.qw));
+    for (int k = 0; k < 4; ++k)
+        _mm256_storeu_pd(s.q[first + k].coeffs().data(), back.c[k]);
+}
+#endif
 
 void Integrator::kick_drift_range(ElementState& s, const std::vector<Vec3>* load, Index from,
                                   Index to) const {

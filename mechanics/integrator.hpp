@@ -66,6 +66,8 @@ class Integrator {
   private:
     /// Applies damping and the fixed degrees of freedom to the half kick of element i.
     void half_kick(ElementState& s, Index i) const;
+    /// kick_drift's oriented step on elements first .. first + 3, no local damping.
+    void kick_drift_turn_four(ElementState& s, const std::vector<Vec3>* load, Index first) const;
     IntegratorSettings settings_;
     std::vector<double> kick_per_mass_, kick_per_inertia_; ///< dt / 2 / m, dt / 2 / I
 };
