@@ -22,8 +22,7 @@ inline bool removed(unsigned char fixed) {
 }
 
 /// 1, -1 or 0 (also for NaN), without a branch: local damping takes a velocity's
-/// sign, which is data, and branches on it mispredicted (the damping took 130 us of
-/// the main job's step, 70 us without them).
+/// sign, which is data, and branches on it mispredicted.
 inline double sign_of(double x) {
     return static_cast<double>((x > 0) - (x < 0));
 }
