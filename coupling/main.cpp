@@ -20,9 +20,10 @@ namespace {
 // wait at a barrier sleep at once instead of spinning about a millisecond. With
 // libgomp's spin, two threads on a machine where another process holds a core wait
 // their turn at every barrier (measured up to 44 times slower than one thread; two
-// to three times on the two-zone case), passive waiting costs an idle machine about
-// 4 % of the mechanical step (docs/speed.md). OMP_WAIT_POLICY or GOMP_SPINCOUNT set
-// by the user are kept as they are: OMP_WAIT_POLICY=active spins again.
+// to three times on the two-zone case); passive waiting costs an idle machine the
+// second core's gain on the main job (83 s on two threads against 68 s with the
+// spin; docs/speed.md). OMP_WAIT_POLICY or GOMP_SPINCOUNT set by the user are kept
+// as they are: OMP_WAIT_POLICY=active spins again.
 void passive_wait_by_default(char** argv) {
     if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
     // The program's own path, so that it keeps its name in ps and top.

@@ -5,14 +5,16 @@
 # program sets itself), libgomp's own default spin, and a short spin. Prints each
 # run's wall time and, per setting, the median of two threads over one.
 # Last, the bonded step of the benchmarks the same way (passive waiting).
-# Usage: scripts/busy_core.sh [BUILD_DIR] [ROUNDS] [T_END]
-# (default ./build, 5 rounds, the whole 0.85 ms; build it first). Not a test: the figures
+# Usage: scripts/busy_core.sh [BUILD_DIR] [ROUNDS] [T_END] [SETTINGS]
+# (default ./build, 5 rounds, the whole 0.85 ms, settings "abrade libgomp short";
+# a setting spinN spins N rounds, GOMP_SPINCOUNT=N; build it first). Not a test: the figures
 # depend on the machine and go to docs/speed.md with the date.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build}"
 rounds="${2:-5}"
 t_end="${3:-0.85 ms}"
+settings="${4:-abrade libgomp short}"
 abrade="$build/coupling/abrade"
 out=$(mktemp -d)
 busy() { while :; do :; done; }
@@ -25,6 +27,7 @@ run() { # SETTING THREADS -> seconds
     case "$setting" in
     libgomp) env+=(GOMP_SPINCOUNT=300000) ;;
     short) env+=(GOMP_SPINCOUNT=10000) ;;
+    spin*) env+=(GOMP_SPINCOUNT="${setting#spin}") ;;
     esac
     start=$(date +%s.%N)
     env "${env[@]}" "$abrade" run cases/paper/wfa_two_zone.toml -q -o "$out/run" \
@@ -48,7 +51,7 @@ compare() {
     median=$(printf '%s\n' "${ratios[@]}" | sort -n | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}')
     echo "$label: two threads / one thread, median of $rounds rounds: $median"
 }
-for setting in abrade libgomp short; do
+for setting in $settings; do
     compare "$setting" s run "$setting"
 done
 # The bonded step alone (the benchmark binary, which keeps libgomp's default
