@@ -102,6 +102,10 @@ void MechanicsStage::finish(const core::CaseFile& c, const core::Body& body) {
                "rest is judged against the reactions and loads: no condition holds a "
                "translation or loads the body");
     if (const char* nan = std::getenv("ABRADE_TEST_INJECT_NAN")) inject_nan_step_ = std::atol(nan);
+    // Test hook: every step by the general path (five regions), to compare the folded
+    // one with (tests/cli/test_thread_determinism.cpp).
+    if (const char* general = std::getenv("ABRADE_TEST_GENERAL_STEP"))
+        general_step_ = std::string(general) == "1";
 }
 
 // Against the mean of what holds or loads an element: its reaction where held, its
@@ -325,6 +329,34 @@ void MechanicsStage::step(long step, double t, const std::vector<unsigned char>&
             [&](Index from, Index to) { verlet.kick_drift_range(s, &load, from, to); },
             [&](Index from, Index to) { verlet.kick_range(s, from, to); }};
         contacts->add_forces(s, third, nullptr, &work);
+    } else if (beams && damping && !check_rest && step != inject_nan_step_ && !general_step_ &&
+               std::is_sorted(damping->set.begin(), damping->set.end())) {
+        // Beams, contacts and damping: the damping and the second kick on each
+        // thread's own elements inside the contact kernel's region, right after
+        // their last contact term (three regions a step instead of five). The servo's
+        // force is each element's before the damping, summed after the region in
+        // element order; the same operations, the same bits.
+        descent_before(third);
+        verlet.kick_drift(s, &load, &kernel_ranges());
+        beams->add_forces(s);
+        DampingFrame frame{Vec3::Zero(), descent ? &descent->members() : nullptr};
+        if (descent) {
+            frame.velocity[descent->axis()] = descent->velocity();
+            along_axis_.resize(static_cast<size_t>(s.size()));
+        }
+        damping->prepare();
+        const WearContacts::RangeWork work{
+            [](Index, Index) {},
+            [&](Index from, Index to) {
+                if (descent)
+                    for (Index i = from; i < to; ++i)
+                        along_axis_[static_cast<size_t>(i)] = s.f[i][descent->axis()];
+                damping->apply_range(s, descent ? &frame : nullptr, from, to);
+                verlet.kick_range(s, from, to);
+            }};
+        contacts->add_forces(s, third, beams.get(), &work);
+        if (descent) descent->note_forces(along_axis_);
+        damping_energy_ -= dt * damping->power();
     } else {
         descent_before(third);
         verlet.kick_drift(s, &load, &kernel_ranges());

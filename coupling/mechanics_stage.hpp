@@ -146,13 +146,15 @@ class MechanicsStage final : public core::StateOwner {
     /// The set forces at time t on top of the constant load.
     void update_load(double t);
     std::vector<Vec3> constant_load_;
-    double damping_energy_ = 0.0; ///< J taken out by damping so far
-    double descent_power_ = 0.0;  ///< W the servo put in over the last step
+    double damping_energy_ = 0.0;    ///< J taken out by damping so far
+    std::vector<double> along_axis_; ///< per element, its force along the servo's axis
+    double descent_power_ = 0.0;     ///< W the servo put in over the last step
     /// servo_descent around a step's kicks (no-ops without it).
     void descent_before(const std::vector<unsigned char>& third);
     void descent_after(long step);
     double descent_k_ = 0.0;    ///< N/m, the servo's contact stiffness (every tenth step)
     long inject_nan_step_ = -1; ///< test hook ABRADE_TEST_INJECT_NAN=STEP
+    bool general_step_ = false; ///< test hook ABRADE_TEST_GENERAL_STEP=1
 };
 
 } // namespace abrade::coupling

@@ -25,7 +25,16 @@ struct Damping {
     /// Takes the damping forces out of s.f and s.torque; returns their power (W, <= 0),
     /// in the frame where one is given.
     double apply(ElementState& s, const DampingFrame* frame = nullptr) const;
+    /// The same on the set's elements within [from, to) only (the set sorted), for a
+    /// caller inside a parallel region; prepare() first, power() after all ranges.
+    void prepare() const { power_.resize(set.size()); }
+    void apply_range(ElementState& s, const DampingFrame* frame, Index from, Index to) const;
+    /// The powers of the last apply or apply_ranges, summed in the set's order (W).
+    double power() const;
     mutable std::vector<double> power_; ///< apply's per-element powers, summed in order
+
+  private:
+    void damp_one(ElementState& s, const DampingFrame* frame, Index k) const;
 };
 
 } // namespace abrade::mechanics

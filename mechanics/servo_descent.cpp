@@ -38,6 +38,13 @@ void ServoDescent::note_forces(const ElementState& s) {
     force_ = force;
 }
 
+void ServoDescent::note_forces(const std::vector<double>& along) {
+    double force = 0.0;
+    for (size_t i = 0; i < along.size(); ++i)
+        if (members_[i]) force += along[i];
+    force_ = force;
+}
+
 double ServoDescent::after_kick(ElementState& s, double dt, double k) {
     double momentum = 0.0, mass = 0.0;
     for (Index i = 0; i < s.size(); ++i)

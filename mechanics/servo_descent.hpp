@@ -50,6 +50,9 @@ class ServoDescent {
     void before_kick(ElementState& s, double dt) const;
     /// The grain's force along the axis, before damping takes its share.
     void note_forces(const ElementState& s);
+    /// The same from each element's force along the axis (along[i] = s.f[i][axis()],
+    /// taken before damping), summed in the same order.
+    void note_forces(const std::vector<double>& along);
     /// After the second half kick: the grain's mean velocity along the axis set to
     /// the servo's, for the stiffness k (N/m) of its contacts with the workpieces.
     /// Returns the power the change put into the scaled masses' kinetic energy, in

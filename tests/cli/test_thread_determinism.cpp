@@ -33,3 +33,26 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
     EXPECT_GT(s["broken_beams"].get<int>(), 0);
     EXPECT_GT(s["third_body_count"].get<int>(), 0);
 }
+
+// A scene with beams, contacts, damping and the servo takes its damping and second
+// kick inside the contact kernel's region (three parallel regions a step instead of
+// five): the main job, cut to 0.02 ms of contact at its own density, writes the same
+// series by that step as by the general one, on two threads.
+TEST(Determinism, FoldedStepMatchesTheGeneralStep) {
+    const fs::path dir = temp_dir("folded");
+    const std::string run = std::string(ABRADE_EXE) + " run " +
+                            (source_dir() / "cases/grain_coupled_wfa.toml").string() +
+                            " -q --set output.vtk=false --set run.t_end=0.02e-3"
+                            " --set micro.contact_time=0.85e-3 -o ";
+    for (const char* general : {"0", "1"}) {
+        const auto r =
+            run_command("OMP_NUM_THREADS=2 ABRADE_TEST_GENERAL_STEP=" + std::string(general) + " " +
+                        run + (dir / general).string());
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    EXPECT_EQ(read_file(dir / "0/series.csv"), read_file(dir / "1/series.csv"));
+    const auto a = nlohmann::json::parse(read_file(dir / "0/summary.json"));
+    const auto b = nlohmann::json::parse(read_file(dir / "1/summary.json"));
+    EXPECT_EQ(a["damping_energy_J"].get<double>(), b["damping_energy_J"].get<double>());
+    EXPECT_GT(a["broken_beams"].get<int>(), 0); // the contact did something
+}
