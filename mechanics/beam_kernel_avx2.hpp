@@ -72,5 +72,12 @@ struct Columns {
     }
 };
 
+/// All-ones in lanes x, y, z where held (the fourth lane as z): a blend keeps what
+/// a held degree of freedom had.
+inline __m256d held_lanes(bool x, bool y, bool z) {
+    const auto lane = [](bool b) { return -static_cast<long long>(b); };
+    return _mm256_castsi256_pd(_mm256_set_epi64x(lane(z), lane(z), lane(y), lane(x)));
+}
+
 } // namespace abrade::mechanics::avx2
 #endif

@@ -18,11 +18,6 @@ inline __m256d signs(__m256d x) {
     return _mm256_sub_pd(_mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_GT_OQ), one),
                          _mm256_and_pd(_mm256_cmp_pd(x, zero, _CMP_LT_OQ), one));
 }
-/// Lanes x, y, z all-ones where fixed holds them (the fourth as z).
-inline __m256d held_lanes(unsigned char fixed) {
-    const auto bit = [&](unsigned char b) { return -static_cast<long long>((fixed & b) != 0); };
-    return _mm256_castsi256_pd(_mm256_set_epi64x(bit(FixZ), bit(FixZ), bit(FixY), bit(FixX)));
-}
 /// a . b over x, y, z in Eigen's order for a Vec3: (x + y) + z.
 inline double dot3(__m256d a, __m256d b) {
     alignas(32) double p[4];
@@ -54,7 +49,7 @@ inline void Damping::damp_one(ElementState& s, const DampingFrame* frame, Index 
     const __m256d f0 = load3(f), t0 = load3(t);
     __m256d df = mul(_mm256_set1_pd(-viscous * s.mass[i]), v);
     df = sub(df, mul(mul(local4, _mm256_and_pd(f0, abs_mask)), signs(v)));
-    df = _mm256_blendv_pd(df, zero, held_lanes(held));
+    df = _mm256_blendv_pd(df, zero, held_lanes(held & FixX, held & FixY, held & FixZ));
     __m256d dm = mul(_mm256_set1_pd(-viscous * s.inertia[i]), w);
     if (held & FixRotation)
         dm = zero;

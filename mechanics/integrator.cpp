@@ -298,9 +298,7 @@ void Integrator::kick_drift_turn_four(ElementState& s, const std::vector<Vec3>* 
     for (int k = 0; k < 4; ++k) {
         const Index i = first + k;
         const unsigned char fx = s.fixed[i];
-        const __m256d held = _mm256_castsi256_pd(_mm256_set_epi64x(
-            -static_cast<long long>((fx & FixZ) != 0), -static_cast<long long>((fx & FixZ) != 0),
-            -static_cast<long long>((fx & FixY) != 0), -static_cast<long long>((fx & FixX) != 0)));
+        const __m256d held = held_lanes(fx & FixX, fx & FixY, fx & FixZ);
         double* v = s.v[i].data();
         double* w = s.w[i].data();
         double* x = s.x[i].data();

@@ -137,10 +137,8 @@ inline void friction_block_scalar(const FrictionRow& r, const FrictionLanes& l, 
 namespace avx2 {
 /// Four rows [x y z _] as the vectors of their x, y and z.
 inline V3 columns(__m256d r0, __m256d r1, __m256d r2, __m256d r3) {
-    const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1),
-                  t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
-    return {_mm256_permute2f128_pd(t0, t2, 0x20), _mm256_permute2f128_pd(t1, t3, 0x20),
-            _mm256_permute2f128_pd(t0, t2, 0x31)};
+    const Columns c(r0, r1, r2, r3);
+    return {c.c[0], c.c[1], c.c[2]};
 }
 } // namespace avx2
 
@@ -153,13 +151,9 @@ struct FrictionRegs {
 };
 /// Three columns as four rows [x y z 0], lane k in row k.
 inline void rows(const V3& c, __m256d out[4]) {
-    const __m256d zero = _mm256_setzero_pd();
-    const __m256d u0 = _mm256_unpacklo_pd(c.x, c.y), u1 = _mm256_unpackhi_pd(c.x, c.y),
-                  u2 = _mm256_unpacklo_pd(c.z, zero), u3 = _mm256_unpackhi_pd(c.z, zero);
-    out[0] = _mm256_permute2f128_pd(u0, u2, 0x20);
-    out[1] = _mm256_permute2f128_pd(u1, u3, 0x20);
-    out[2] = _mm256_permute2f128_pd(u0, u2, 0x31);
-    out[3] = _mm256_permute2f128_pd(u1, u3, 0x31);
+    const Columns r(c.x, c.y, c.z, _mm256_setzero_pd());
+    for (int k = 0; k < 4; ++k)
+        out[k] = r.c[k];
 }
 } // namespace avx2
 
@@ -190,12 +184,8 @@ friction_block_regs(const FrictionRow& r, const FrictionLanes& l, const Vec3* x,
     // The four pairs' constants, transposed.
     const __m256d p0 = _mm256_loadu_pd(&q[0]->reach), p1 = _mm256_loadu_pd(&q[1]->reach),
                   p2 = _mm256_loadu_pd(&q[2]->reach), p3 = _mm256_loadu_pd(&q[3]->reach);
-    const __m256d t0 = _mm256_unpacklo_pd(p0, p1), t1 = _mm256_unpackhi_pd(p0, p1),
-                  t2 = _mm256_unpacklo_pd(p2, p3), t3 = _mm256_unpackhi_pd(p2, p3);
-    const __m256d reach = _mm256_permute2f128_pd(t0, t2, 0x20),
-                  inv_rsum = _mm256_permute2f128_pd(t1, t3, 0x20),
-                  damping = _mm256_permute2f128_pd(t0, t2, 0x31),
-                  ct = _mm256_permute2f128_pd(t1, t3, 0x31);
+    const Columns pc(p0, p1, p2, p3);
+    const __m256d reach = pc.c[0], inv_rsum = pc.c[1], damping = pc.c[2], ct = pc.c[3];
     const V3 st =
         columns(load3(s[0]->data()), load3(s[1]->data()), load3(s[2]->data()), load3(s[3]->data()));
     const __m256d mu = _mm256_set_pd(l.mu[l.count > 3 ? 3 : 0], l.mu[l.count > 2 ? 2 : 0],
