@@ -11,6 +11,7 @@ add_library(abrade_core
   progress.cpp
   state_io.cpp
   stop_signal.cpp
+  thread_pilot.cpp
   thread_shares.cpp
 )
 target_link_libraries(abrade_core PUBLIC abrade_options Eigen3::Eigen OpenMP::OpenMP_CXX

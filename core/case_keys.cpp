@@ -92,13 +92,17 @@ std::vector<KeySpec> make_keys() {
     range(add("material.poisson", T::Real, "-", "0.22",
               "Macro Poisson's ratio of the grain (the Hertz figure of a settled grain)."),
           0.0, 0.5);
-    add("material.expansion_temperatures", T::RealList, "degC", "[20.0, 1000.0]",
+    add("material.expansion_temperatures", T::RealList, "degC",
+        "[20.0, 500.0, 1000.0, 1200.0, 1400.0, 1500.0]",
         "Temperatures of the secant expansion table (effect thermal_expansion).");
-    add("material.expansion_coefficients", T::RealList, "1/K", "[7e-6, 9e-6]",
+    add("material.expansion_coefficients", T::RealList, "1/K",
+        "[6.36e-6, 7.20e-6, 8.07e-6, 8.39e-6, 8.63e-6, 8.70e-6]",
         "Secant (mean) linear expansion coefficient from material.expansion_reference at "
-        "each material.expansion_temperatures entry, linear between. Default: dense "
-        "alumina as issue 19 states it (about 7e-6 near room temperature, 9e-6 at "
-        "1,000 C); not yet checked against a cited table.");
+        "each material.expansion_temperatures entry, linear between, held outside. "
+        "Default: sintered 99.5 % alumina (Munro 1997, NIST SRD 150), from its density "
+        "over temperature, ((rho(20 C) / rho(T))^(1/3) - 1) / (T - 20 C), at 500-1,500 C; "
+        "at 20 C, where the density cannot give a secant, extended linearly from the 500 "
+        "and 1,000 C values (docs/validation.md).");
     add("material.expansion_reference", T::Real, "degC", "20.0",
         "The temperature at which the packed body is free of thermal strain.");
     add("material.melting_temperature", T::Real, "degC", "2072.0",
@@ -341,6 +345,13 @@ std::vector<KeySpec> make_keys() {
         "of a block of four elements is under 0.02 rad, else exact: as accurate, other "
         "rounding, a cheaper step; docs/speed.md).")
         .choices = {"exact", "series"};
+    add("run.threads", T::String, "-", "\"follow\"",
+        "How many of the threads OMP_NUM_THREADS allows the parallel regions use: follow "
+        "(all of them or one, whichever runs faster, timed in windows of 30 ms and tried "
+        "again now and then: a core another process holds makes one thread the faster) or "
+        "all (every step; for a dedicated machine). The same results either way, bit for "
+        "bit; summary.json reports the steps on each count (docs/speed.md).")
+        .choices = {"follow", "all"};
     range(add("run.rest_tolerance", T::Real, "-", "0.0",
               "Stop at rest: when the largest out-of-balance force on a free degree of "
               "freedom, over the mean reaction of the held elements and load of the loaded "

@@ -25,6 +25,22 @@ void ThreadShares::set(const std::vector<double>& shares) {
     sums();
 }
 
+void ThreadShares::follow(int threads) {
+    threads = std::max(threads, 1);
+    if (threads == this->threads()) return;
+    const auto slot = [this](int count) -> std::vector<double>& {
+        if (kept_.size() <= static_cast<std::size_t>(count))
+            kept_.resize(static_cast<std::size_t>(count) + 1);
+        return kept_[static_cast<std::size_t>(count)];
+    };
+    slot(this->threads()) = share_;
+    const std::vector<double> back = slot(threads);
+    if (back.empty())
+        set(std::vector<double>(static_cast<std::size_t>(threads), 1.0));
+    else
+        set(back);
+}
+
 void ThreadShares::sums() {
     before_.assign(share_.size() + 1, 0.0);
     for (std::size_t t = 0; t < share_.size(); ++t)

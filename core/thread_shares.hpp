@@ -19,6 +19,10 @@ class ThreadShares {
     int threads() const { return static_cast<int>(share_.size()); }
     /// Sum of the shares of threads 0 .. t-1 (0 for t = 0, 1 for t = threads()).
     double before(int t) const { return before_[static_cast<std::size_t>(t)]; }
+    /// For a run whose thread count changes (core/thread_pilot.hpp): keeps the shares
+    /// of the current count and takes up those last used with `threads` (equal ones
+    /// the first time), so a count that comes back keeps the split it had learned.
+    void follow(int threads);
     /// Sets the shares (each positive; normalised to sum 1).
     void set(const std::vector<double>& shares);
     /// Seconds thread t spent on its share in this call (each thread writes its own).
@@ -36,6 +40,7 @@ class ThreadShares {
   private:
     void sums();
     std::vector<double> share_, before_, time_;
+    std::vector<std::vector<double>> kept_; ///< by thread count, the shares last used
     long calls_ = 0;
 };
 

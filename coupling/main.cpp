@@ -16,29 +16,31 @@
 
 namespace {
 // libgomp reads its wait policy from the environment when it loads, before main, so
-// a run that finds none set starts itself again with passive waiting: threads that
-// wait at a barrier sleep at once instead of spinning about a millisecond. With
-// libgomp's spin, two threads on a machine where another process holds a core wait
-// their turn at every barrier (measured up to 44 times slower than one thread; two
-// to three times on the two-zone case); passive waiting costs an idle machine the
-// second core's gain on the main job (83 s on two threads against 68 s with the
-// spin; docs/speed.md). OMP_WAIT_POLICY or GOMP_SPINCOUNT set by the user are kept
-// as they are: OMP_WAIT_POLICY=active spins again.
-void passive_wait_by_default(char** argv) {
+// a run that finds none set starts itself again with a short spin (GOMP_SPINCOUNT =
+// 5000 rounds): a thread that reaches a barrier first spins that long before
+// it sleeps, so on an idle machine two threads gain on one (passive waiting, which
+// sleeps at once, gave the main job nothing: 83 s on two threads against 70 s with
+// this spin, docs/speed.md). While another process holds a core, a spinning thread
+// waits its turn at every barrier (libgomp's own spin of about a millisecond: up to
+// 44 times slower than one thread); there the run's thread pilot (run.threads =
+// "follow", core/thread_pilot.hpp) finds one thread the faster and keeps to it.
+// OMP_WAIT_POLICY or GOMP_SPINCOUNT set by the user are kept as they are:
+// OMP_WAIT_POLICY=passive sleeps at once, active spins without end.
+void short_spin_by_default(char** argv) {
     if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
     // The program's own path, so that it keeps its name in ps and top.
     char self[4096];
     const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
     if (n <= 0) return; // no /proc: go on with libgomp's default
     self[n] = '\0';
-    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    setenv("GOMP_SPINCOUNT", "5000", 1);
     execv(self, argv);
-    unsetenv("OMP_WAIT_POLICY"); // not re-executed: as it was
+    unsetenv("GOMP_SPINCOUNT"); // not re-executed: as it was
 }
 } // namespace
 
 int main(int argc, char** argv) {
-    passive_wait_by_default(argv);
+    short_spin_by_default(argv);
     CLI::App app{"abrade: coupled thermo-mechanical DEM of abrasive wear"};
     app.set_version_flag("--version", std::string("abrade ") + ABRADE_VERSION);
     app.require_subcommand(1);

@@ -3,6 +3,8 @@
 #include "core/errors.hpp"
 #include "mechanics/integrator.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -64,6 +66,15 @@ MechanicsStage::MechanicsStage(const core::CaseFile& c, const core::Body& body)
     rotation_ = c.string("run.rotation") == "series" ? mechanics::Rotation::Series
                                                      : mechanics::Rotation::Exact;
     rest_interval_ = c.integer("run.rest_check_interval");
+    if (c.string("run.threads") == "follow" && omp_get_max_threads() > 1) {
+        core::ThreadPilot::Settings ps;
+        ps.most = omp_get_max_threads();
+        // Test hook: change the count every this many steps, whatever the timings
+        // (tests/cli/test_thread_determinism.cpp).
+        if (const char* every = std::getenv("ABRADE_TEST_SWITCH_THREADS"))
+            ps.switch_every = std::atol(every);
+        pilot_.emplace(ps);
+    }
     contact.stiffness = c.real("contact.stiffness");
     contact.restitution = c.real("contact.restitution");
     contact.friction = c.real("contact.friction");
@@ -245,6 +256,7 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
         verlet.kick(s, &kernel_ranges());
         descent_after(k);
         if (tear_off) tear_off();
+        if (pilot_) pilot_->tick();
         if (k % p.check_interval != 0) continue;
         for (Index i = 0; i < s.size(); ++i)
             if (!s.x[i].allFinite() || !s.v[i].allFinite())
@@ -416,6 +428,7 @@ void MechanicsStage::after_step(long step, double t, const std::vector<unsigned 
         watch->note_grain(grain, rigid, strain + contacts->stored_energy(s, beams.get()), torn);
     }
     escape->apply(s);
+    if (pilot_) pilot_->tick();
 }
 
 void MechanicsStage::save(core::StateWriter& out) const {
@@ -485,6 +498,12 @@ void MechanicsStage::add_measures(nlohmann::json& m) const {
     m["contact_energy_at_start_J"] = watch->stored_at_start() - beam_energy0_;
     if (strained_ || beam_energy0_ > 0) m["beam_energy_at_start_J"] = beam_energy0_;
     m["dt_s"] = dt;
+    m["threads_most"] = pilot_ ? pilot_->most() : omp_get_max_threads();
+    if (pilot_) {
+        m["thread_steps"] = pilot_->steps_on(); // on 1, 2, ... threads
+        m["thread_switches"] = pilot_->switches();
+        m["thread_tries"] = pilot_->tries();
+    }
     m["dt_critical_estimate_s"] = crit.dt;
     m["steps_planned"] = n_steps;
     m["micro_density_kg_m3"] = rho_mu;

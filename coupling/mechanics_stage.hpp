@@ -7,6 +7,7 @@
 #include "core/body.hpp"
 #include "core/case_file.hpp"
 #include "core/state_io.hpp"
+#include "core/thread_pilot.hpp"
 #include "mechanics/cohesive_beams.hpp"
 #include "mechanics/damping.hpp"
 #include "mechanics/energy_watch.hpp"
@@ -134,6 +135,8 @@ class MechanicsStage final : public core::StateOwner {
     mechanics::Rotation rotation_ = mechanics::Rotation::Exact; ///< run.rotation
     long rest_interval_ = 200;
     std::string mass_scaling_;
+    /// run.threads = "follow": the thread count the steps use (none with one thread).
+    std::optional<core::ThreadPilot> pilot_;
     std::optional<Settled> settled_;    ///< after settle(), for the summary and checkpoints
     std::vector<double> friction_work_; ///< J per element since the last take (if tracked)
     double friction_work_total_ = 0.0;

@@ -538,7 +538,7 @@ void CohesiveBeams::loads_of_list(const ElementState& s, const Index* list, Inde
 template <bool kCheckStrength> void CohesiveBeams::forces(ElementState& s) {
     const int threads = omp_get_max_threads();
     if (schedule_.threads != threads) {
-        if (shares_.threads() != threads) shares_ = core::ThreadShares(threads);
+        shares_.follow(threads);
         build_schedule(threads);
     }
     if (kCheckStrength)

@@ -610,7 +610,7 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
                               const CohesiveBeams* beams, const RangeWork* work) {
     const Index n = s.size();
     const int threads = omp_get_max_threads();
-    if (shares_.threads() != threads) shares_ = core::ThreadShares(threads);
+    shares_.follow(threads);
     const bool first_list = pairs_ && x_at_build_.size() != s.x.size();
     const auto stale_candidates = [&] {
         return pairs_ && (cand_version_ < 0 || cand_beams_ != beams ||
