@@ -349,24 +349,28 @@ void MechanicsStage::step(long step, double t, const std::vector<unsigned char>&
         // force is each element's before the damping, summed after the region in
         // element order; the same operations, the same bits.
         descent_before(third);
-        verlet.kick_drift(s, &load, &kernel_ranges());
-        beams->add_forces(s);
         DampingFrame frame{Vec3::Zero(), descent ? &descent->members() : nullptr};
         if (descent) {
             frame.velocity[descent->axis()] = descent->velocity();
             along_axis_.resize(static_cast<size_t>(s.size()));
         }
         damping->prepare();
+        // The whole step in the contact kernel's region: each thread's kick and drift,
+        // a barrier, the beams' slots, the contacts, and each thread's damping and
+        // second kick (two barriers a step instead of five regions and two barriers).
+        beams->begin_forces();
         const WearContacts::RangeWork work{
-            [](Index, Index) {},
+            [&](Index from, Index to) { verlet.kick_drift_part(s, &load, from, to); },
             [&](Index from, Index to) {
                 if (descent)
                     for (Index i = from; i < to; ++i)
                         along_axis_[static_cast<size_t>(i)] = s.f[i][descent->axis()];
                 damping->apply_range(s, descent ? &frame : nullptr, from, to);
                 verlet.kick_range(s, from, to);
-            }};
+            },
+            [&](int slot) { beams->slot_forces(s, slot); }, s.oriented() ? 4 : 1};
         contacts->add_forces(s, third, beams.get(), &work);
+        beams->end_forces(s);
         if (descent) descent->note_forces(along_axis_);
         damping_energy_ -= dt * damping->power();
     } else {

@@ -535,55 +535,63 @@ void CohesiveBeams::loads_of_list(const ElementState& s, const Index* list, Inde
 
 // One parallel region and no barrier inside it (schedule_): each slot computes its
 // halo, then chunk by chunk the beams it owns and the sums of the chunk's elements.
-template <bool kCheckStrength> void CohesiveBeams::forces(ElementState& s) {
+int CohesiveBeams::begin_forces() {
     const int threads = omp_get_max_threads();
     if (schedule_.threads != threads) {
         shares_.follow(threads);
         build_schedule(threads);
     }
-    if (kCheckStrength)
+    if (checks_as_it_goes())
         for (auto& over : over_)
             over.clear(); // keeps the capacity: no allocation per step
+    return threads;
+}
+
+void CohesiveBeams::slot_forces(ElementState& s, int slot) {
+    if (checks_as_it_goes())
+        slot_work<true>(s, slot);
+    else
+        slot_work<false>(s, slot);
+}
+
+template <bool kCheckStrength> void CohesiveBeams::slot_work(ElementState& s, int slot) {
     const Schedule& sc = schedule_;
-#pragma omp parallel num_threads(threads)
-    {
-        // Should the runtime give fewer threads, each takes whole slots.
-        const int nt = omp_get_num_threads();
-        for (int slot = omp_get_thread_num(); slot < threads; slot += nt) {
-            const double start = omp_get_wtime();
-            std::vector<Index>* over = kCheckStrength ? &over_[static_cast<size_t>(slot)] : nullptr;
-            const Index h0 = sc.slot_halo[slot];
-            loads_of_list<false>(
-                s, sc.halo.data() + h0, sc.slot_halo[slot + 1] - h0,
-                [&](Index m) -> Load& { return halo_load_[static_cast<size_t>(h0 + m)]; }, nullptr);
-            for (Index c = sc.slot_chunk[slot]; c < sc.slot_chunk[slot + 1]; ++c) {
-                const Index* list = sc.compute.data() + sc.chunk_beam[c];
-                loads_of_list<kCheckStrength>(
-                    s, list, sc.chunk_beam[c + 1] - sc.chunk_beam[c],
-                    [&](Index m) -> Load& { return load_[static_cast<size_t>(list[m])]; }, over);
-                for (Index e = sc.chunk_element[c]; e < sc.chunk_element[c + 1]; ++e) {
-                    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-                    for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
-                        const Index g = sc.gather[p];
-                        const Load& l = (g & 2) ? halo_load_[static_cast<size_t>(g >> 2)]
-                                                : load_[static_cast<size_t>(g >> 2)];
-                        if (g & 1) {
-                            f += l.fj;
-                            t += l.mj;
-                        } else {
-                            f -= l.fj;
-                            t += l.mi;
-                        }
-                    }
-                    s.f[e] += f;
-                    s.torque[e] += t;
+    const double start = omp_get_wtime();
+    std::vector<Index>* over = kCheckStrength ? &over_[static_cast<size_t>(slot)] : nullptr;
+    const Index h0 = sc.slot_halo[slot];
+    loads_of_list<false>(
+        s, sc.halo.data() + h0, sc.slot_halo[slot + 1] - h0,
+        [&](Index m) -> Load& { return halo_load_[static_cast<size_t>(h0 + m)]; }, nullptr);
+    for (Index c = sc.slot_chunk[slot]; c < sc.slot_chunk[slot + 1]; ++c) {
+        const Index* list = sc.compute.data() + sc.chunk_beam[c];
+        loads_of_list<kCheckStrength>(
+            s, list, sc.chunk_beam[c + 1] - sc.chunk_beam[c],
+            [&](Index m) -> Load& { return load_[static_cast<size_t>(list[m])]; }, over);
+        for (Index e = sc.chunk_element[c]; e < sc.chunk_element[c + 1]; ++e) {
+            Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+            for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
+                const Index g = sc.gather[p];
+                const Load& l = (g & 2) ? halo_load_[static_cast<size_t>(g >> 2)]
+                                        : load_[static_cast<size_t>(g >> 2)];
+                if (g & 1) {
+                    f += l.fj;
+                    t += l.mj;
+                } else {
+                    f -= l.fj;
+                    t += l.mi;
                 }
             }
-            shares_.record(slot, omp_get_wtime() - start);
+            s.f[e] += f;
+            s.torque[e] += t;
         }
     }
+    shares_.record(slot, omp_get_wtime() - start);
+}
+
+void CohesiveBeams::end_forces(const ElementState& s) {
     // A new split costs about one call; the shares move only for a gain of 3 %.
-    if (shares_.update()) build_schedule(threads);
+    if (shares_.update()) build_schedule(schedule_.threads);
+    if (breakable_ > 0 && criterion_ == FailureCriterion::ElementStress) find_element_overloads(s);
 }
 
 void CohesiveBeams::set_thread_shares(const std::vector<double>& shares) {
@@ -593,14 +601,15 @@ void CohesiveBeams::set_thread_shares(const std::vector<double>& shares) {
 }
 
 void CohesiveBeams::add_forces(ElementState& s) {
-    if (breakable_ > 0 && criterion_ == FailureCriterion::ElementStress) {
-        forces<false>(s);
-        find_element_overloads(s);
-    } else if (breakable_ > 0) {
-        forces<true>(s);
-    } else {
-        forces<false>(s);
+    const int slots = begin_forces();
+#pragma omp parallel num_threads(slots)
+    {
+        // Should the runtime give fewer threads, each takes whole slots.
+        const int nt = omp_get_num_threads();
+        for (int slot = omp_get_thread_num(); slot < slots; slot += nt)
+            slot_forces(s, slot);
     }
+    end_forces(s);
 }
 
 std::vector<Index> CohesiveBeams::break_beams_of(const std::vector<unsigned char>& ends,

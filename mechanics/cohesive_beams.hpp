@@ -73,6 +73,13 @@ class CohesiveBeams final : public core::StateOwner {
     /// When some beam has a finite strength, it also notes the intact beams whose von
     /// Mises stress now exceeds their strength, for apply_failure.
     void add_forces(ElementState& s);
+    /// add_forces in parts, for a caller's own parallel region (a step's): begin_forces
+    /// before the region returns the slots; slot_forces(s, slot) once for each slot,
+    /// on any thread, after every position and orientation is final; end_forces
+    /// after the region. The same sums in the same order as add_forces.
+    int begin_forces();
+    void slot_forces(ElementState& s, int slot);
+    void end_forces(const ElementState& s);
     /// Breaks the beams the last add_forces found over their strength (a strength
     /// set after that call counts from the next one); returns them in increasing
     /// index.
@@ -185,7 +192,12 @@ class CohesiveBeams final : public core::StateOwner {
     struct Load {
         Vec3 fj, mi, mj;
     };
-    template <bool kCheckStrength> void forces(ElementState& s);
+    /// Whether the forces note the beams over their strength as they go (von Mises
+    /// and the criteria on a beam's own stress), not afterwards (element stress).
+    bool checks_as_it_goes() const {
+        return breakable_ > 0 && criterion_ != FailureCriterion::ElementStress;
+    }
+    template <bool kCheckStrength> void slot_work(ElementState& s, int slot);
     /// The loads of beam k into *out, and of beams k0 .. k0 + 3 at once into out[0..3]
     /// (AVX2 where the build has it); beams over their strength go to *over.
     template <bool kCheckStrength>

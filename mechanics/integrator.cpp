@@ -241,47 +241,51 @@ void over_ranges(Index n, const std::vector<Index>* ranges, Index align, Body bo
 
 void Integrator::kick_drift(ElementState& s, const std::vector<Vec3>* load,
                             const std::vector<Index>* ranges) const {
-    const double dt = settings_.dt;
-    if (!s.oriented()) { // nothing reads an orientation: none is turned
-        over_ranges(s.size(), ranges, 1,
-                    [&](Index from, Index to) { kick_drift_range(s, load, from, to); });
+    // Without orientations nothing is turned, and any start will do.
+    over_ranges(s.size(), ranges, s.oriented() ? 4 : 1,
+                [&](Index from, Index to) { kick_drift_part(s, load, from, to); });
+}
+
+void Integrator::kick_drift_part(ElementState& s, const std::vector<Vec3>* load, Index from,
+                                 Index to) const {
+    if (!s.oriented()) {
+        kick_drift_range(s, load, from, to);
         return;
     }
-    over_ranges(s.size(), ranges, 4, [&](Index from, Index to) {
-        for (Index first = from; first < to; first += 4) {
-            const Index count = std::min<Index>(4, to - first);
+    const double dt = settings_.dt;
+    for (Index first = from; first < to; first += 4) {
+        const Index count = std::min<Index>(4, to - first);
 #if defined(__AVX2__)
-            if (count == 4 && settings_.local_damping <= 0) {
-                kick_drift_turn_four(s, load, first);
-                continue;
-            }
-#endif
-            FourTurns four{};
-            four.qw[0] = four.qw[1] = four.qw[2] = four.qw[3] = 1.0;
-            for (Index k = 0; k < count; ++k) {
-                const Index i = first + k;
-                half_kick(s, i);
-                double* x = s.x[i].data();
-                const double* v = s.v[i].data();
-                const double* w = s.w[i].data();
-                for (int c = 0; c < 3; ++c)
-                    x[c] += dt * v[c];
-                four.ax[k] = dt * w[0];
-                four.ay[k] = dt * w[1];
-                four.az[k] = dt * w[2];
-                const Quat& q = s.q[i];
-                four.qx[k] = q.x();
-                four.qy[k] = q.y();
-                four.qz[k] = q.z();
-                four.qw[k] = q.w();
-                s.f[i] = load ? (*load)[i] : Vec3::Zero();
-                s.torque[i].setZero();
-            }
-            four.turn(settings_.rotation);
-            for (Index k = 0; k < count; ++k)
-                s.q[first + k] = Quat(four.qw[k], four.qx[k], four.qy[k], four.qz[k]);
+        if (count == 4 && settings_.local_damping <= 0) {
+            kick_drift_turn_four(s, load, first);
+            continue;
         }
-    });
+#endif
+        FourTurns four{};
+        four.qw[0] = four.qw[1] = four.qw[2] = four.qw[3] = 1.0;
+        for (Index k = 0; k < count; ++k) {
+            const Index i = first + k;
+            half_kick(s, i);
+            double* x = s.x[i].data();
+            const double* v = s.v[i].data();
+            const double* w = s.w[i].data();
+            for (int c = 0; c < 3; ++c)
+                x[c] += dt * v[c];
+            four.ax[k] = dt * w[0];
+            four.ay[k] = dt * w[1];
+            four.az[k] = dt * w[2];
+            const Quat& q = s.q[i];
+            four.qx[k] = q.x();
+            four.qy[k] = q.y();
+            four.qz[k] = q.z();
+            four.qw[k] = q.w();
+            s.f[i] = load ? (*load)[i] : Vec3::Zero();
+            s.torque[i].setZero();
+        }
+        four.turn(settings_.rotation);
+        for (Index k = 0; k < count; ++k)
+            s.q[first + k] = Quat(four.qw[k], four.qx[k], four.qy[k], four.qz[k]);
+    }
 }
 
 #if defined(__AVX2__)

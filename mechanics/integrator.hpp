@@ -62,6 +62,11 @@ class Integrator {
     void kick_drift_range(ElementState& s, const std::vector<Vec3>* load, Index from,
                           Index to) const;
     void kick_range(ElementState& s, Index from, Index to) const;
+    /// kick_drift on elements [from, to) inside a caller's parallel region, with or
+    /// without orientations; from a multiple of four (so the orientations turn in
+    /// kick_drift's blocks) unless it is to.
+    void kick_drift_part(ElementState& s, const std::vector<Vec3>* load, Index from,
+                         Index to) const;
 
   private:
     /// Applies damping and the fixed degrees of freedom to the half kick of element i.

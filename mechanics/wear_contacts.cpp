@@ -640,16 +640,23 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
     // unless some element moved past half the skin. Then, rarely, the list is rebuilt
     // outside and the forces computed in a second region. (Two regions every call
     // cost a tenth of this kernel on two threads.)
-    const auto first = [&](int t) { return core::split_at(n, shares_.before(t), cost); };
+    const Index align = work ? std::max<Index>(work->align, 1) : 1;
+    const auto first = [&](int t) {
+        const Index at = core::split_at(n, shares_.before(t), cost);
+        return t == threads ? at : at / align * align;
+    };
     bool stale = false;
+    const bool middle = work && work->middle;
+    bool middle_done = false;
     const auto pass = [&](bool check) {
+        const bool run_middle = middle && !middle_done;
 #pragma omp parallel num_threads(threads)
         {
             const int nt = omp_get_num_threads(), me = omp_get_thread_num();
             if (work && !before_done)
                 for (int t = me; t < threads; t += nt)
                     work->before(first(t), first(t + 1));
-            if (check) {
+            if (check)
                 for (int t = me; t < threads; t += nt) {
                     const double start = omp_get_wtime();
                     const Index last = first(t + 1);
@@ -659,8 +666,12 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
                     worst_[static_cast<size_t>(t)] = worst;
                     check_time_[static_cast<size_t>(t)] = omp_get_wtime() - start;
                 }
+            if (check || (run_middle && nt > 1)) {
 #pragma omp barrier
             }
+            if (run_middle)
+                for (int t = me; t < threads; t += nt)
+                    work->middle(t);
             if (check && past_half_skin(*std::max_element(worst_.begin(), worst_.end()))) {
                 if (me == 0) stale = true;
             } else {
@@ -669,7 +680,7 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
                     first_pass(s, first(t), first(t + 1), third, beams);
                     check_time_[static_cast<size_t>(t)] += omp_get_wtime() - start;
                 }
-                if (pairs_ && threads > 1) {
+                if ((pairs_ || run_middle) && nt > 1) {
 #pragma omp barrier
                 }
                 for (int t = me; t < threads; t += nt) {
@@ -681,6 +692,7 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
                 }
             }
         }
+        middle_done = true;
     };
     pass(pairs_);
     before_done = true;

@@ -33,8 +33,15 @@ class WearContacts final : public core::StateOwner {
     /// elements receive all their terms from that thread, so `after` needs no
     /// barrier; `before` must leave every element's position final before the
     /// pairs are read.
+    /// middle, when set, runs once for each slot 0 .. threads - 1 (on some thread)
+    /// after a barrier that follows `before` on every thread, so it may read any
+    /// element's position (the beams' forces: CohesiveBeams::slot_forces), and before
+    /// the contacts add their terms (a barrier again). align: each thread's elements
+    /// begin at a multiple of it (4 where `before` turns orientations in blocks).
     struct RangeWork {
         std::function<void(Index, Index)> before, after;
+        std::function<void(int)> middle = {};
+        Index align = 1;
     };
     /// Adds contact forces into s.f (and torques, from pair friction only).
     /// third: 1 for third-body elements. beams: to skip bonded pairs (may be null).

@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Two threads on a busy machine (issue 20): while a busy loop holds one core, the
 # two-zone WFA case (cut to T_END) runs on one thread and on two, interleaved,
-# ROUNDS times, for each wait setting: abrade's default (passive waiting, which the
-# program sets itself), libgomp's own default spin, and a short spin. Prints each
+# ROUNDS times, for each setting: abrade's default (the thread pilot, run.threads =
+# "follow", with the short spin the program sets itself), `all` (two threads every
+# step, the same spin), `passive` (two threads every step, OMP_WAIT_POLICY=PASSIVE),
+# libgomp's own default spin and a short spin (both every step). Prints each
 # run's wall time and, per setting, the median of two threads over one.
 # Last, the bonded step of the benchmarks the same way (passive waiting).
 # Usage: scripts/busy_core.sh [BUILD_DIR] [ROUNDS] [T_END] [SETTINGS]
-# (default ./build, 5 rounds, the whole 0.85 ms, settings "abrade libgomp short";
+# (default ./build, 5 rounds, the whole 0.85 ms, settings "abrade passive libgomp";
 # a setting spinN spins N rounds, GOMP_SPINCOUNT=N; build it first). Not a test: the figures
 # depend on the machine and go to docs/speed.md with the date.
 set -euo pipefail
@@ -14,7 +16,7 @@ cd "$(dirname "$0")/.."
 build="${1:-build}"
 rounds="${2:-5}"
 t_end="${3:-0.85 ms}"
-settings="${4:-abrade libgomp short}"
+settings="${4:-abrade passive libgomp}"
 abrade="$build/coupling/abrade"
 out=$(mktemp -d)
 busy() { while :; do :; done; }
@@ -23,15 +25,18 @@ busy_pid=$!
 trap 'kill $busy_pid 2>/dev/null; rm -rf "$out"' EXIT
 run() { # SETTING THREADS -> seconds
     local setting=$1 threads=$2 start end
-    local env=(OMP_NUM_THREADS="$threads")
+    local env=(OMP_NUM_THREADS="$threads") args=()
     case "$setting" in
-    libgomp) env+=(GOMP_SPINCOUNT=300000) ;;
-    short) env+=(GOMP_SPINCOUNT=10000) ;;
-    spin*) env+=(GOMP_SPINCOUNT="${setting#spin}") ;;
+    abrade) ;;
+    all) args+=(--set run.threads=all) ;;
+    passive) env+=(OMP_WAIT_POLICY=PASSIVE) args+=(--set run.threads=all) ;;
+    libgomp) env+=(GOMP_SPINCOUNT=300000) args+=(--set run.threads=all) ;;
+    short) env+=(GOMP_SPINCOUNT=10000) args+=(--set run.threads=all) ;;
+    spin*) env+=(GOMP_SPINCOUNT="${setting#spin}") args+=(--set run.threads=all) ;;
     esac
     start=$(date +%s.%N)
     env "${env[@]}" "$abrade" run cases/paper/wfa_two_zone.toml -q -o "$out/run" \
-        --set "run.t_end=$t_end" --set output.vtk=false >/dev/null
+        --set "run.t_end=$t_end" --set output.vtk=false "${args[@]}" >/dev/null
     end=$(date +%s.%N)
     awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f", b - a }'
 }

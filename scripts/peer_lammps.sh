@@ -88,8 +88,9 @@ thermo 100000
 run ${steps}
 LMP
 t_end=$(/usr/bin/python3 -c "print(repr($dt * $steps))")
-abrade_step() { # threads -> seconds per step
-    OMP_NUM_THREADS=$1 "$abrade" run "$out/case.toml" -q -o "$out/a$1" --set "run.t_end=$t_end" >/dev/null
+abrade_step() { # threads -> seconds per step (every step on that many: run.threads = all)
+    OMP_NUM_THREADS=$1 "$abrade" run "$out/case.toml" -q -o "$out/a$1" --set "run.t_end=$t_end" \
+        --set run.threads=all >/dev/null
     /usr/bin/python3 -c "import json; s = json.load(open('$out/a$1/summary.json')); print(s['mechanics_wall_s'] / s['steps'])"
 }
 lammps_step() { # ranks -> seconds per step
