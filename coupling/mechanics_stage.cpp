@@ -250,10 +250,14 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
         const double ramp = std::min(1.0, t / p.ramp_time);
         for (Index i = 0; i < s.size(); ++i)
             load[i] = ramp * full[i];
-        descent_before(third);
-        verlet.kick_drift(s, &load, &kernel_ranges());
-        forces(third, false, true);
-        verlet.kick(s, &kernel_ranges());
+        if (beams && !general_step_) {
+            folded_step(verlet, third); // its damping set holds every element, sorted
+        } else {
+            descent_before(third);
+            verlet.kick_drift(s, &load, &kernel_ranges());
+            forces(third, false, true);
+            verlet.kick(s, &kernel_ranges());
+        }
         descent_after(k);
         if (tear_off) tear_off();
         if (pilot_) pilot_->tick();
@@ -343,36 +347,7 @@ void MechanicsStage::step(long step, double t, const std::vector<unsigned char>&
         contacts->add_forces(s, third, nullptr, &work);
     } else if (beams && damping && !check_rest && step != inject_nan_step_ && !general_step_ &&
                std::is_sorted(damping->set.begin(), damping->set.end())) {
-        // Beams, contacts and damping: the damping and the second kick on each
-        // thread's own elements inside the contact kernel's region, right after
-        // their last contact term (three regions a step instead of five). The servo's
-        // force is each element's before the damping, summed after the region in
-        // element order; the same operations, the same bits.
-        descent_before(third);
-        DampingFrame frame{Vec3::Zero(), descent ? &descent->members() : nullptr};
-        if (descent) {
-            frame.velocity[descent->axis()] = descent->velocity();
-            along_axis_.resize(static_cast<size_t>(s.size()));
-        }
-        damping->prepare();
-        // The whole step in the contact kernel's region: each thread's kick and drift,
-        // a barrier, the beams' slots, the contacts, and each thread's damping and
-        // second kick (two barriers a step instead of five regions and two barriers).
-        beams->begin_forces();
-        const WearContacts::RangeWork work{
-            [&](Index from, Index to) { verlet.kick_drift_part(s, &load, from, to); },
-            [&](Index from, Index to) {
-                if (descent)
-                    for (Index i = from; i < to; ++i)
-                        along_axis_[static_cast<size_t>(i)] = s.f[i][descent->axis()];
-                damping->apply_range(s, descent ? &frame : nullptr, from, to);
-                verlet.kick_range(s, from, to);
-            },
-            [&](int slot) { beams->slot_forces(s, slot); }, s.oriented() ? 4 : 1};
-        contacts->add_forces(s, third, beams.get(), &work);
-        beams->end_forces(s);
-        if (descent) descent->note_forces(along_axis_);
-        damping_energy_ -= dt * damping->power();
+        folded_step(verlet, third);
     } else {
         descent_before(third);
         verlet.kick_drift(s, &load, &kernel_ranges());
@@ -397,6 +372,35 @@ void MechanicsStage::step(long step, double t, const std::vector<unsigned char>&
                 friction_work_total_ += p[i] * dt;
             }
     }
+}
+
+void MechanicsStage::folded_step(const Integrator& verlet,
+                                 const std::vector<unsigned char>& third) {
+    descent_before(third);
+    DampingFrame frame{Vec3::Zero(), descent ? &descent->members() : nullptr};
+    if (descent) {
+        frame.velocity[descent->axis()] = descent->velocity();
+        along_axis_.resize(static_cast<size_t>(s.size()));
+    }
+    damping->prepare();
+    // Each thread's kick and drift, a barrier, the beams' slots, the contacts, and each
+    // thread's damping and second kick right after its elements' last contact term:
+    // one region and two barriers a step, where the general step has five regions.
+    beams->begin_forces();
+    const WearContacts::RangeWork work{
+        [&](Index from, Index to) { verlet.kick_drift_part(s, &load, from, to); },
+        [&](Index from, Index to) {
+            if (descent)
+                for (Index i = from; i < to; ++i)
+                    along_axis_[static_cast<size_t>(i)] = s.f[i][descent->axis()];
+            damping->apply_range(s, descent ? &frame : nullptr, from, to);
+            verlet.kick_range(s, from, to);
+        },
+        [&](int slot) { beams->slot_forces(s, slot); }, s.oriented() ? 4 : 1};
+    contacts->add_forces(s, third, beams.get(), &work);
+    beams->end_forces(s);
+    if (descent) descent->note_forces(along_axis_);
+    damping_energy_ -= dt * damping->power();
 }
 
 void MechanicsStage::after_step(long step, double t, const std::vector<unsigned char>& third) {
