@@ -116,15 +116,14 @@ void build_settling(Scene& s) {
     p.failure = s.c.boolean("settle.failure");
     p.check_interval = s.c.integer("settle.check_interval");
     // Hertz: a = (3 F R / 4 E*)^(1/3), 1 / E* = (1 - nu1^2) / E1 + (1 - nu2^2) / E2.
+    const double n1 = s.c.real("material.poisson"), n2 = s.c.real("workpiece.poisson");
+    p.e_star = 1.0 / ((1 - n1 * n1) / s.c.reals("material.youngs_modulus").front() +
+                      (1 - n2 * n2) / s.c.real("workpiece.youngs_modulus"));
     const auto kind = s.body.shape.kind;
-    if (s.mech->total_load > 0 &&
-        (kind == core::ShapeKind::HalfSphere || kind == core::ShapeKind::Cap ||
-         kind == core::ShapeKind::Sphere)) {
-        const double n1 = s.c.real("material.poisson"), n2 = s.c.real("workpiece.poisson");
-        const double e_star = 1.0 / ((1 - n1 * n1) / s.c.reals("material.youngs_modulus").front() +
-                                     (1 - n2 * n2) / s.c.real("workpiece.youngs_modulus"));
-        p.hertz_radius = std::cbrt(3.0 * s.mech->total_load * s.body.shape.radius / (4.0 * e_star));
-    }
+    if (s.mech->total_load > 0 && (kind == core::ShapeKind::HalfSphere ||
+                                   kind == core::ShapeKind::Cap || kind == core::ShapeKind::Sphere))
+        p.hertz_radius =
+            std::cbrt(3.0 * s.mech->total_load * s.body.shape.radius / (4.0 * p.e_star));
     s.mech->settling = p;
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "mechanics/integrator.hpp"
+#include "thermal/contact_radius.hpp"
 
 #include <omp.h>
 
@@ -304,6 +305,10 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
     r.contact_period = 2 * kPi * std::sqrt(mass / (touching * contact.stiffness));
     r.contact_radius = std::sqrt(contacts->touching_area() / kPi);
     r.touching = static_cast<long>(contacts->touching());
+    // The real area, as Kratos ThermalDEM's real-contact models map a DEM contact to
+    // Hertz's: each touching element a sphere of its own radius on the steel.
+    r.real_contact_radius =
+        thermal::real_patch_radius(contacts->plane_normal_force(), contacts->radii(), p.e_star);
     settled_ = r;
     return r;
 }
@@ -462,6 +467,7 @@ void MechanicsStage::save(core::StateWriter& out) const {
         out.real("settle_contact_period", settled_->contact_period);
         out.real("settle_contact_radius", settled_->contact_radius);
         out.real("settle_touching", static_cast<double>(settled_->touching));
+        out.real("settle_real_contact_radius", settled_->real_contact_radius);
     }
 }
 
@@ -482,7 +488,8 @@ void MechanicsStage::restore(const core::StateReader& in) {
                            in.real("settle_residual"),
                            in.real("settle_contact_period"),
                            in.real("settle_contact_radius"),
-                           static_cast<long>(in.real("settle_touching"))};
+                           static_cast<long>(in.real("settle_touching")),
+                           in.real("settle_real_contact_radius")};
     if (settling) {
         workpiece_impulse_ = in.real("workpiece_impulse");
         workpiece_time_ = in.real("workpiece_time");
@@ -537,6 +544,7 @@ void MechanicsStage::add_measures(nlohmann::json& m) const {
         m["settle_contact_period_s"] = settled_->contact_period;
         m["settle_contact_radius_um"] = 1e6 * settled_->contact_radius;
         m["settle_touching_elements"] = settled_->touching;
+        m["settle_real_contact_radius_um"] = 1e6 * settled_->real_contact_radius;
         const double time = workpiece_time_ + workpiece_window_time_;
         // What the workpieces carried while sliding, on average: a descent that
         // lags the wear leaves part of the load unbalanced.
@@ -547,6 +555,8 @@ void MechanicsStage::add_measures(nlohmann::json& m) const {
             m["hertz_contact_radius_um"] = 1e6 * settling->hertz_radius;
             m["settle_contact_radius_over_hertz"] =
                 settled_->contact_radius / settling->hertz_radius;
+            m["settle_real_contact_radius_over_hertz"] =
+                settled_->real_contact_radius / settling->hertz_radius;
         }
     }
     if (rest_tolerance_ > 0) {

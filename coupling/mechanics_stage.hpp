@@ -53,6 +53,9 @@ class MechanicsStage final : public core::StateOwner {
         /// Hertz's contact radius of the body's sphere on the workpiece under the load
         /// (real moduli), m; 0 when the body is not round.
         double hertz_radius = 0.0;
+        /// The real moduli's contact modulus against the workpiece, 1 / E* = (1 -
+        /// nu1^2) / E1 + (1 - nu2^2) / E2 (Pa).
+        double e_star = 0.0;
     };
     std::optional<Settling> settling;
     struct Settled {
@@ -65,6 +68,10 @@ class MechanicsStage final : public core::StateOwner {
         double contact_period = 0.0;
         double contact_radius = 0.0; ///< sqrt(patch / pi), the patch touching_area()
         long touching = 0;           ///< elements touching the workpieces
+        /// The real area's radius, sqrt(A_r / pi): each touching element's own Hertz
+        /// contact on the workpiece, a_i = (3 F_i R_i / 4 E*)^(1/3) under its own
+        /// normal force, A_r the sum of pi a_i^2 (m).
+        double real_contact_radius = 0.0;
     };
 
     /// After the effects: contacts, critical and chosen time step, guards.

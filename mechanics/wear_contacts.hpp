@@ -56,6 +56,8 @@ class WearContacts final : public core::StateOwner {
     Index touching() const;
     /// The contact patch: sum of pi R_i^2 over the elements touching a plane (m2).
     double touching_area() const;
+    /// The elements' radii (m).
+    const std::vector<double>& radii() const { return radius_; }
     /// Each plane's total normal force on the elements in state s (N), as the kernel
     /// computes it; empty without plane contact.
     std::vector<double> plane_forces(const ElementState& s) const;

@@ -6,6 +6,8 @@
 // ThermalDEM's "real contact" models do) takes Hertz's radius for the force the
 // spring carries: a = (3 F R_eff / 4 E*)^(1/3), F = kappa delta.
 #include <cmath>
+#include <cstddef>
+#include <vector>
 
 namespace abrade::thermal {
 
@@ -23,5 +25,25 @@ struct ContactRadius {
                                 : std::sqrt(r_eff * overlap);
     }
 };
+
+/// Hertz's contact radius of a sphere of radius r (m) pressed by force f (N) on a
+/// flat, with the pair's contact modulus E* (Pa): (3 f r / 4 E*)^(1/3).
+inline double hertz_radius(double force, double radius, double e_star) {
+    return std::cbrt(3.0 * force * radius / (4.0 * e_star));
+}
+
+/// The real area of a patch of elements on a flat, as a radius sqrt(A / pi): each
+/// element with force[i] > 0 in a Hertz contact of its own radius under its own
+/// force, A the sum of their pi a_i^2 (the real-contact mapping of a DEM patch).
+inline double real_patch_radius(const std::vector<double>& force, const std::vector<double>& radius,
+                                double e_star) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < force.size(); ++i)
+        if (force[i] > 0) {
+            const double a = hertz_radius(force[i], radius[i], e_star);
+            sum += a * a;
+        }
+    return std::sqrt(sum);
+}
 
 } // namespace abrade::thermal
