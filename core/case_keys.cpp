@@ -338,12 +338,12 @@ std::vector<KeySpec> make_keys() {
         add("run.dt", T::Real, "s", "", "Mechanical time step (default: dt_factor x dt_crit)."));
     positive(add("run.dt_factor", T::Real, "-", "0.1",
                  "Mechanical step as a fraction of the critical-step estimate."));
-    add("run.rotation", T::String, "-", "\"exact\"",
-        "How the drift turns each element's orientation: exact (the half angle's sine and "
-        "cosine, renormalised by a square root; every published series) or series (its "
-        "Taylor series to sixth order, renormalised to first order, where every half angle "
-        "of a block of four elements is under 0.02 rad, else exact: as accurate, other "
-        "rounding, a cheaper step; docs/speed.md).")
+    add("run.rotation", T::String, "-", "\"series\"",
+        "How the drift turns each element's orientation: series (the half angle's Taylor "
+        "series to sixth order, renormalised to first order, where every half angle of a "
+        "block of four elements is under 0.02 rad, else exact) or exact (its sine and "
+        "cosine, renormalised by a square root; the default before 2026-12-18). As "
+        "accurate; other rounding; the series' step is 1.2-1.3x cheaper (docs/speed.md).")
         .choices = {"exact", "series"};
     add("run.threads", T::String, "-", "\"follow\"",
         "How many of the threads OMP_NUM_THREADS allows the parallel regions use: follow "

@@ -64,8 +64,8 @@ MechanicsStage::MechanicsStage(const core::CaseFile& c, const core::Body& body)
         for (Index i = 0; i < s.size(); ++i)
             s.x[i] += s.x[i].cwiseProduct(Vec3(e[0], e[1], e[2]));
     rest_tolerance_ = c.real("run.rest_tolerance");
-    rotation_ = c.string("run.rotation") == "series" ? mechanics::Rotation::Series
-                                                     : mechanics::Rotation::Exact;
+    rotation_ = c.string("run.rotation") == "exact" ? mechanics::Rotation::Exact
+                                                    : mechanics::Rotation::Series;
     rest_interval_ = c.integer("run.rest_check_interval");
     if (c.string("run.threads") == "follow" && omp_get_max_threads() > 1) {
         core::ThreadPilot::Settings ps;

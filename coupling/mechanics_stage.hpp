@@ -139,7 +139,7 @@ class MechanicsStage final : public core::StateOwner {
     /// elements and load of the loaded ones.
     double out_of_balance() const;
     double rest_tolerance_ = 0.0, residual_ = kInf;
-    mechanics::Rotation rotation_ = mechanics::Rotation::Exact; ///< run.rotation
+    mechanics::Rotation rotation_ = mechanics::Rotation::Series; ///< run.rotation
     long rest_interval_ = 200;
     std::string mass_scaling_;
     /// run.threads = "follow": the thread count the steps use (none with one thread).

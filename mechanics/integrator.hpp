@@ -12,13 +12,14 @@
 
 namespace abrade::mechanics {
 
-/// How the drift turns an orientation. Exact: the unit quaternion of the angle's
-/// sine and cosine (Eigen's AngleAxis), renormalised by a square root; every
-/// measured series was made so. Series: the same rotation from the half angle's
-/// Taylor series to its sixth order, renormalised to first order; used only when
-/// every half angle of a block of four is below kSeriesHalfAngle (else exact), where
-/// the series' truncation is under a thousandth of double's rounding. As accurate,
-/// cheaper (no sine, cosine, square root or division), other bits.
+/// How the drift turns an orientation. Series (the default): the rotation from the
+/// half angle's Taylor series to its sixth order, renormalised to first order; used
+/// only when every half angle of a block of four is below kSeriesHalfAngle (else
+/// exact), where the series' truncation is under a thousandth of double's rounding.
+/// Exact: the unit quaternion of the angle's sine and cosine (Eigen's AngleAxis),
+/// renormalised by a square root, as every series before 2026-12-18 was made. As
+/// accurate; the series is cheaper (no sine, cosine, square root or division) and
+/// rounds otherwise.
 enum class Rotation { Exact, Series };
 /// The largest half angle (rad) the series turns by: h^8 / 8! < 1e-19 there.
 inline constexpr double kSeriesHalfAngle = 2e-2;
@@ -28,7 +29,7 @@ struct IntegratorSettings {
     /// Cundall's local non-viscous damping (0 = off, the default): each force
     /// component is reduced by damping * |F| in the direction of the velocity.
     double local_damping = 0.0;
-    Rotation rotation = Rotation::Exact;
+    Rotation rotation = Rotation::Series;
 };
 
 /// The integrator of a scene whose masses are set: it holds half the step over

@@ -110,19 +110,16 @@ static void mechanical_step(benchmark::State& state, Rotation rotation) {
     state.counters["per_core"] = benchmark::Counter(steps / static_cast<double>(state.range(0)),
                                                     benchmark::Counter::kIsRate);
 }
-// The bonded step with each of run.rotation's turns (exact: every published series).
+// The bonded step with each of run.rotation's turns (series: the default; exact: the
+// default before 2026-12-18).
 static void BM_MechanicalStep(benchmark::State& state) {
-    mechanical_step(state, Rotation::Exact);
-}
-static void BM_MechanicalStepSeries(benchmark::State& state) {
     mechanical_step(state, Rotation::Series);
 }
+static void BM_MechanicalStepExact(benchmark::State& state) {
+    mechanical_step(state, Rotation::Exact);
+}
 BENCHMARK(BM_MechanicalStep)->Arg(1)->Arg(2)->UseRealTime()->ComputeStatistics("min", fastest);
-BENCHMARK(BM_MechanicalStepSeries)
-    ->Arg(1)
-    ->Arg(2)
-    ->UseRealTime()
-    ->ComputeStatistics("min", fastest);
+BENCHMARK(BM_MechanicalStepExact)->Arg(1)->Arg(2)->UseRealTime()->ComputeStatistics("min", fastest);
 
 // Contacts of the wear scene on the bottom-zone body: the plane, friction, pairs not
 // bonded (through the neighbour list) and adhesion, as every wear step runs them.
