@@ -41,7 +41,7 @@ void ThreadPilot::tick() {
     if (wall < s_.window_s) return;
     window(wall / static_cast<double>(steps_));
     steps_ = 0;
-    start_ = Clock::now();
+    start_ = now; // the window's own bookkeeping is a few comparisons
 }
 
 void ThreadPilot::window(double per_step) {
