@@ -2,7 +2,7 @@
 // and its SG twin, settled, friction-heated, melting. What must hold: the workpiece
 // carries the load when sliding starts, the heat is (1 - R_w) times the applied
 // friction's work, the grain heats past 200 C and wears, no intact element stays
-// above the melting point; WFA's third body comes from the contact; without the
+// above the melting point; both grains' third body comes from the contact; without the
 // friction's heat it wears less than 5 % of that, without the workpiece nothing. The
 // figures against the tribometer are printed (docs/validation.md), not asserted; so
 // is SG against WFA: the issue asks that SG wear less, and this scene has SG wear 1.6
@@ -65,11 +65,11 @@ TEST(MainJob, PhysicalSceneWfaAndSg) {
                 "SG %.3f\n",
                 wfa["third_body_from_the_contact_share"].get<double>(),
                 sg["third_body_from_the_contact_share"].get<double>());
-    // The wear comes from the contact: the issue's location target, on the WFA scene
-    // it names. SG's is printed: it wears 34 of its zone's 48 um, and the elements its
-    // loaded cut sheds (the bottom zone's upper boundary) take it under 80 % (79.1 %,
-    // docs/validation.md).
+    // The wear comes from the contact: the issue's location target, for both grains
+    // (87.1 % and 83.7 %, docs/validation.md). With the loaded cut's beams breakable
+    // SG's fell to 79.1 %: the cut, where the load enters, shed its own elements.
     EXPECT_GE(wfa["third_body_from_the_contact_share"].get<double>(), 0.8);
+    EXPECT_GE(sg["third_body_from_the_contact_share"].get<double>(), 0.8);
     // Controls: without the friction's heat, and without the workpiece (no contact, no
     // heat), the grain must wear far less, and nothing.
     const auto cold =

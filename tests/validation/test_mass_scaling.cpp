@@ -1,9 +1,9 @@
 // Issue 18's mass-scaling target on the main job (label study: about 9 minutes on one
 // thread, so CI leaves it out; run it with ctest --test-dir build -L study): with a
 // quarter of the case's micro density, the wear volume and the peak temperature of
-// the intact grain move by at most 10 %. Measured with the servo's descent: the wear
-// by +5.0 %, the peak by -0.1 % (docs/validation.md). The second holds the servo's
-// response time to the same bound (about 7 minutes).
+// the intact grain move by at most 10 %. Measured with the servo's descent and the
+// loaded cut held: the wear by +2.1 %, the peak by +0.7 % (docs/validation.md). The
+// second holds the servo's response time to the same bound (-3.3 %, +0.15 %).
 #include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
