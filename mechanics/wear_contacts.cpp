@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 #include <omp.h>
@@ -330,17 +331,6 @@ FrictionRow WearContacts::friction_row() const {
 
 template <class Emit>
 [[gnu::always_inline]] inline void
-WearContacts::friction_pairs(const ElementState& s, Index i, Index c0, Index c1,
-                             const std::vector<unsigned char>& third, Emit&& emit) {
-    const FrictionRow row = friction_row();
-    FrictionBuffer buf;
-    const auto block = [&](const FrictionBuffer& b) { friction_emit(s, row, b, emit); };
-    push_pairs(s, i, c0, c1, third, buf, block);
-    if (buf.lanes.count) block(buf);
-}
-
-template <class Emit>
-[[gnu::always_inline]] inline void
 WearContacts::friction_emit(const ElementState& s, const FrictionRow& row,
                             const FrictionBuffer& buf, Emit&& emit) {
     const FrictionLanes& lanes = buf.lanes;
@@ -472,6 +462,14 @@ void WearContacts::first_pass(const ElementState& s, Index a, Index b,
         if (terms & kAdhesion) adhesion_term_[e] = pt.adhesion;
         if (terms & kMoment) moment_term_[e] = pt.moment;
     };
+    // Pair friction's pairs stream through the law four at a time across the rows
+    // (one row holds a pair or two into later ranges: a block a row left most lanes
+    // empty, and the thread with the most such pairs kept the others waiting at the
+    // barrier after this pass). Each pair's terms go to its own slots, in any order.
+    const std::optional<FrictionRow> law =
+        laws_.pair_friction ? std::optional(friction_row()) : std::nullopt;
+    FrictionBuffer buf;
+    const auto block = [&](const FrictionBuffer& full) { friction_emit(s, *law, full, keep); };
     for (Index i = a; i < b; ++i) {
         const auto row = static_cast<size_t>(i);
         const bool gone = removed(s.fixed[i]);
@@ -482,9 +480,9 @@ void WearContacts::first_pass(const ElementState& s, Index a, Index b,
         for (Index c = cross; c < cand_offset_[row + 1]; ++c)
             term_[static_cast<size_t>(c)] = 0;
         if (gone) continue;
-        if (laws_.pair_friction) {
+        if (law) {
             if (cross < cand_offset_[row + 1])
-                friction_pairs(s, i, cross, cand_offset_[row + 1], third, keep);
+                push_pairs(s, i, cross, cand_offset_[row + 1], third, buf, block);
             continue;
         }
         for (Index c = cross; c < cand_offset_[row + 1]; ++c) {
@@ -492,6 +490,7 @@ void WearContacts::first_pass(const ElementState& s, Index a, Index b,
             if (terms) keep(i, c, terms, t);
         }
     }
+    if (buf.lanes.count) block(buf);
 }
 
 void WearContacts::friction_rows(ElementState& s, Index a, Index b,
@@ -653,9 +652,15 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
 #pragma omp parallel num_threads(threads)
         {
             const int nt = omp_get_num_threads(), me = omp_get_thread_num();
+            // Each thread's share follows its time for all it does here, the work
+            // before and after the forces included (the integrator's ranges follow
+            // the same split).
             if (work && !before_done)
-                for (int t = me; t < threads; t += nt)
+                for (int t = me; t < threads; t += nt) {
+                    const double start = omp_get_wtime();
                     work->before(first(t), first(t + 1));
+                    check_time_[static_cast<size_t>(t)] = omp_get_wtime() - start;
+                }
             if (check)
                 for (int t = me; t < threads; t += nt) {
                     const double start = omp_get_wtime();
@@ -664,7 +669,7 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
                     for (Index i = first(t); i < last; ++i)
                         worst = std::max(worst, (s.x[i] - x_at_build_[i]).squaredNorm());
                     worst_[static_cast<size_t>(t)] = worst;
-                    check_time_[static_cast<size_t>(t)] = omp_get_wtime() - start;
+                    check_time_[static_cast<size_t>(t)] += omp_get_wtime() - start;
                 }
             if (check || (run_middle && nt > 1)) {
 #pragma omp barrier
@@ -686,9 +691,9 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
                 for (int t = me; t < threads; t += nt) {
                     const double start = omp_get_wtime();
                     second_pass(s, first(t), first(t + 1), third, beams);
+                    if (work) work->after(first(t), first(t + 1));
                     shares_.record(t,
                                    check_time_[static_cast<size_t>(t)] + omp_get_wtime() - start);
-                    if (work) work->after(first(t), first(t + 1));
                 }
             }
         }

@@ -181,12 +181,6 @@ class WearContacts final : public core::StateOwner {
     std::vector<PairConstants> pair_;
     /// With pair friction, per lower candidate the law's constants (friction_block).
     std::vector<FrictionPair> friction_pair_;
-    /// Pair friction on row i's candidates [c0, c1), four at a time; emit(c, terms,
-    /// t) for each pair whose other element is still in the scene, in candidate
-    /// order.
-    template <class Emit>
-    void friction_pairs(const ElementState& s, Index i, Index c0, Index c1,
-                        const std::vector<unsigned char>& third, Emit&& emit);
     /// Up to four pairs on their way to the law: the lanes, each lane's candidate,
     /// and bit k of sticky set when lane k's pair can pull (adhesion with a
     /// third-body element in it).
