@@ -1,6 +1,7 @@
 #include "coupling/effect_builders.hpp"
 
 #include "coupling/scene.hpp"
+#include "thermal/contact_radius.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -122,8 +123,7 @@ void build_settling(Scene& s) {
     const auto kind = s.body.shape.kind;
     if (s.mech->total_load > 0 && (kind == core::ShapeKind::HalfSphere ||
                                    kind == core::ShapeKind::Cap || kind == core::ShapeKind::Sphere))
-        p.hertz_radius =
-            std::cbrt(3.0 * s.mech->total_load * s.body.shape.radius / (4.0 * p.e_star));
+        p.hertz_radius = thermal::hertz_radius(s.mech->total_load, s.body.shape.radius, p.e_star);
     s.mech->settling = p;
 }
 

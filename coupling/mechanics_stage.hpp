@@ -159,7 +159,6 @@ class MechanicsStage final : public core::StateOwner {
     double damping_energy_ = 0.0;    ///< J taken out by damping so far
     std::vector<double> along_axis_; ///< per element, its force along the servo's axis
     double descent_power_ = 0.0;     ///< W the servo put in over the last step
-    /// servo_descent around a step's kicks (no-ops without it).
     /// A step of beams, contacts and damping (a sorted set), with the servo if there is
     /// one: the kick and drift, the beams, the contacts, the damping and the second
     /// kick in the contact kernel's one parallel region (each thread on its own
@@ -167,6 +166,7 @@ class MechanicsStage final : public core::StateOwner {
     /// summed after the region in element order. The same operations and bits as
     /// the general step (test Determinism.FoldedStepMatchesTheGeneralStep).
     void folded_step(const mechanics::Integrator& verlet, const std::vector<unsigned char>& third);
+    /// servo_descent around a step's kicks (no-ops without it).
     void descent_before(const std::vector<unsigned char>& third);
     void descent_after(long step);
     double descent_k_ = 0.0;    ///< N/m, the servo's contact stiffness (every tenth step)
