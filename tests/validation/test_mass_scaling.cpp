@@ -46,7 +46,7 @@ TEST(MassScaling, QuarterDensityMovesWearAndPeakByAtMostTenPercent) {
 
 // The servo's response time (load.descent_time, a tenth of the wave transit:
 // 4.25e-7 s in the case) is the descent's one numerical parameter: a quarter of it
-// moves the wear and the peak by at most 10 % too (measured: wear -4.4 %, peak +0.3 %).
+// moves the wear and the peak by at most 10 % too (measured: wear -3.3 %, peak +0.15 %).
 TEST(MassScaling, AQuarterOfTheServosResponseTimeMovesWearAndPeakByAtMostTenPercent) {
     const auto base = run_at(0.005, "tau_case"),
                quick = run_at(0.005, "tau_quarter", " --set load.descent_time=1.0625e-7");
