@@ -18,6 +18,7 @@ option(ABRADE_NATIVE "Compile for this machine's processor (-march=native); OFF 
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/Precompiled.cmake)
 
 enable_testing()
 

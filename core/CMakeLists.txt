@@ -16,3 +16,4 @@ add_library(abrade_core
 )
 target_link_libraries(abrade_core PUBLIC abrade_options Eigen3::Eigen OpenMP::OpenMP_CXX
                                   PRIVATE toml11::toml11)
+abrade_use_pch(abrade_core)

@@ -8,3 +8,4 @@ target_link_libraries(abrade_coupling PUBLIC abrade_core abrade_viz abrade_mecha
 
 add_executable(abrade main.cpp)
 target_link_libraries(abrade PRIVATE abrade_coupling CLI11::CLI11)
+abrade_use_pch(abrade_coupling abrade)

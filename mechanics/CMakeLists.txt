@@ -12,3 +12,4 @@ add_library(abrade_mechanics
   time_step.cpp
 )
 target_link_libraries(abrade_mechanics PUBLIC abrade_core)
+abrade_use_pch(abrade_mechanics)

@@ -34,7 +34,11 @@ inline CommandResult run_command(const std::string& command) {
 }
 
 inline CommandResult run_abrade(const std::string& args) {
-    return run_command(std::string(ABRADE_EXE) + " " + args);
+    // Appended, not operator+: GCC 12 at -O3 warns falsely (-Warray-bounds) on
+    // std::string(literal) + " " + args once the header comes precompiled.
+    std::string command = ABRADE_EXE;
+    command.append(" ").append(args);
+    return run_command(command);
 }
 
 inline std::string read_file(const std::filesystem::path& p) {

@@ -7,3 +7,4 @@ add_library(abrade_thermal
   thermal_network.cpp
 )
 target_link_libraries(abrade_thermal PUBLIC abrade_core PRIVATE abrade_sundials)
+abrade_use_pch(abrade_thermal)

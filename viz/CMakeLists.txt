@@ -7,3 +7,4 @@ add_library(abrade_viz
 )
 target_link_libraries(abrade_viz PUBLIC abrade_core hdf5::hdf5 PRIVATE ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS abrade_viz MODULES ${VTK_LIBRARIES})
+abrade_use_pch(abrade_viz)

@@ -20,3 +20,4 @@ add_test(NAME bench_thermal COMMAND bench_thermal --benchmark_counters_tabular=t
                                     --benchmark_min_time=0.1)
 set_tests_properties(bench_packing bench_mechanics bench_thermal PROPERTIES LABELS bench
                      TIMEOUT 900)
+abrade_use_pch(bench_packing bench_mechanics bench_thermal)
