@@ -28,24 +28,6 @@ PropertyTable::PropertyTable(std::vector<double> temperatures, std::vector<doubl
         cumulative_[k] = cumulative_[k - 1] + 0.5 * (v_[k - 1] + v_[k]) * (t_[k] - t_[k - 1]);
 }
 
-std::size_t PropertyTable::segment(double temperature) const {
-    const auto it = std::upper_bound(t_.begin(), t_.end(), temperature);
-    const auto k = static_cast<std::size_t>(it - t_.begin());
-    return std::clamp<std::size_t>(k, 1, t_.size() - 1) - 1;
-}
-
-double PropertyTable::operator()(double temperature) const {
-    if (t_.size() == 1 || temperature <= t_.front()) return v_.front();
-    if (temperature >= t_.back()) return v_.back();
-    const std::size_t k = segment(temperature);
-    if (temperature == t_[k]) return v_[k];
-    // A segment with an infinite end is infinite inside (a strength table can make a
-    // range unbreakable and step to a finite value at a point).
-    if (std::isinf(v_[k]) || std::isinf(v_[k + 1])) return kInfinity;
-    const double w = (temperature - t_[k]) / (t_[k + 1] - t_[k]);
-    return v_[k] + w * (v_[k + 1] - v_[k]);
-}
-
 double PropertyTable::integral(double a, double b) const {
     return antiderivative(b) - antiderivative(a);
 }

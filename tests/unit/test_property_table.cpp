@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -99,4 +100,45 @@ TEST(PropertyTable, MeanOverAnInterval) {
     EXPECT_GT(k.mean(823.15, 1223.15), k(0.5 * (823.15 + 1223.15))); // K is convex
     EXPECT_DOUBLE_EQ(k.mean(383.15, 383.15), 28.5);                  // a point: the value
     EXPECT_NEAR(k.mean(383.15, 383.15 + 1e-7), 28.5, 1e-8);          // no lost digits
+}
+
+// The segment is found by a scan on short tables and a bisection on long ones: both
+// give std::upper_bound's segment, so the value is the same bits either way. A table
+// of 40 points read at its points, between them, outside and at NaN, against the
+// same table's first 12 points (scanned) where they overlap.
+TEST(PropertyTable, ScanAndBisectionFindTheSameSegment) {
+    std::vector<double> t, v;
+    for (int k = 0; k < 40; ++k) {
+        t.push_back(250.0 + 37.0 * k + 0.1 * k * k);
+        v.push_back(10.0 + std::sin(0.7 * k));
+    }
+    const PropertyTable long_table(t, v);
+    const PropertyTable short_table(std::vector<double>(t.begin(), t.begin() + 12),
+                                    std::vector<double>(v.begin(), v.begin() + 12));
+    const auto reference = [&](double x, std::size_t n) {
+        // The former implementation: std::upper_bound, then the same formula.
+        if (x <= t.front()) return v.front();
+        if (x >= t[n - 1]) return v[n - 1];
+        const auto k =
+            std::clamp<std::size_t>(
+                static_cast<std::size_t>(
+                    std::upper_bound(t.begin(), t.begin() + static_cast<long>(n), x) - t.begin()),
+                1, n - 1) -
+            1;
+        if (x == t[k]) return v[k];
+        const double w = (x - t[k]) / (t[k + 1] - t[k]);
+        return v[k] + w * (v[k + 1] - v[k]);
+    };
+    int checked = 0;
+    for (double x = 200.0; x < 2000.0; x += 0.37, ++checked) {
+        EXPECT_EQ(long_table(x), reference(x, 40)) << x;
+        EXPECT_EQ(short_table(x), reference(x, 12)) << x;
+    }
+    for (std::size_t k = 0; k < 12; ++k) {
+        EXPECT_EQ(short_table(t[k]), v[k]);
+        EXPECT_EQ(long_table(t[k]), v[k]);
+    }
+    EXPECT_TRUE(std::isnan(short_table(std::nan(""))));
+    EXPECT_TRUE(std::isnan(long_table(std::nan(""))));
+    EXPECT_GT(checked, 4000);
 }
