@@ -6,33 +6,25 @@ include(GoogleTest)
 # (cli_determinism, the benchmarks) set their own count.
 set(ABRADE_TEST_ENV "OMP_NUM_THREADS=1")
 
+# The tests' precompiled header (cmake/Precompiled.cmake): the libraries' headers and
+# GoogleTest, with the tests' definitions, reused by every test executable.
+set(abrade_test_definitions ABRADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ABRADE_EXE="$<TARGET_FILE:abrade>" ABRADE_PYTHON="/usr/bin/python3")
+abrade_pch_target(abrade_pch_test LIBS GTest::gtest HEADERS <gtest/gtest.h>
+                  DEFINITIONS ${abrade_test_definitions})
+
 # abrade_test(NAME LABEL SOURCES... [LIBS ...] [TIMEOUT s] [COST s]): one GoogleTest
 # executable, its tests registered with ctest under the label, run from the
 # repository root. COST (about the seconds each test takes) lets ctest start the
 # long tests first in a clean clone, which has no timings of earlier runs: the main
 # job's test, started last, had kept one core busy alone for minutes.
-# The tests' precompiled header (cmake/Precompiled.cmake): the libraries' headers and
-# GoogleTest, with the tests' definitions, reused by every test executable.
-set(abrade_test_definitions ABRADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    ABRADE_EXE="$<TARGET_FILE:abrade>" ABRADE_PYTHON="/usr/bin/python3")
-if(ABRADE_PCH)
-  add_library(abrade_pch_test OBJECT ${CMAKE_BINARY_DIR}/abrade_pch.cpp)
-  target_link_libraries(abrade_pch_test PRIVATE abrade_options Eigen3::Eigen OpenMP::OpenMP_CXX
-                                                nlohmann_json::nlohmann_json GTest::gtest)
-  target_compile_definitions(abrade_pch_test PRIVATE ${abrade_test_definitions})
-  target_precompile_headers(abrade_pch_test PRIVATE ${abrade_pch_common} <gtest/gtest.h>)
-endif()
-
 function(abrade_test name label)
   cmake_parse_arguments(T "" "TIMEOUT;COST" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   # The precompiled header's own dependencies, so every test compiles with its flags.
-  target_link_libraries(${name} PRIVATE abrade_options GTest::gtest_main Eigen3::Eigen
-                        OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json ${T_LIBS})
+  target_link_libraries(${name} PRIVATE ${abrade_pch_libs} GTest::gtest_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE ${abrade_test_definitions})
-  if(ABRADE_PCH)
-    target_precompile_headers(${name} REUSE_FROM abrade_pch_test)
-  endif()
+  abrade_use_pch(${name} FROM abrade_pch_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
