@@ -64,6 +64,7 @@ PackingParams packing_params(const CaseFile& c) {
     p.packing_fraction = c.real("body.packing_fraction");
     p.seed = static_cast<std::uint64_t>(c.integer("body.seed"));
     p.bond_gap = c.real("body.bond_gap");
+    p.min_beams = static_cast<int>(c.integer("body.min_beams"));
     p.max_iterations = static_cast<int>(c.integer("body.max_iterations"));
     if (has_r) {
         p.radius_mean = c.real("body.element_radius");

@@ -53,6 +53,12 @@ std::vector<KeySpec> make_keys() {
     range(add("body.bond_gap", T::Real, "-", "0.02",
               "Pairs closer than this gap (relative to their mean radius) get a beam."),
           0, 0.5);
+    range(add("body.min_beams", T::Integer, "-", "0",
+              "Floater elimination: an element with fewer beams than this (a rattler of the "
+              "packing has none) is joined to its nearest neighbours, smallest gap first, by "
+              "stress-free beams until it has this many, as a bonded-particle genesis "
+              "eliminates floaters. 0 keeps the packing's bonds."),
+          0, 12);
     range(add("body.max_iterations", T::Integer, "-", "30000",
               "Cap on the packing relaxation (FIRE) iterations."),
           1, 1e8);

@@ -237,6 +237,66 @@ void bond_touching_pairs(Body& body, double bond_gap) {
     measure_packing(body);
 }
 
+Index bond_floaters(Body& body, int min_beams) {
+    if (min_beams <= 0) return 0;
+    const auto& pos = body.elements.position;
+    const auto& rad = body.elements.radius;
+    const Index n = body.elements.size();
+    BeamStore& beams = body.beams;
+    std::vector<int> count(static_cast<size_t>(n), 0);
+    std::vector<std::vector<Index>> joined(static_cast<size_t>(n));
+    for (Index k = 0; k < beams.size(); ++k) {
+        ++count[beams.i[k]];
+        ++count[beams.j[k]];
+        joined[beams.i[k]].push_back(beams.j[k]);
+        joined[beams.j[k]].push_back(beams.i[k]);
+    }
+    if (std::none_of(count.begin(), count.end(), [&](int c) { return c < min_beams; })) return 0;
+    double r_max = 0.0;
+    for (Index i = 0; i < n; ++i)
+        r_max = std::max(r_max, rad[i]);
+    const NeighbourList list = build_neighbour_list(pos, rad, r_max);
+    const Index before = beams.size();
+    for (Index i = 0; i < n; ++i) {
+        if (count[i] >= min_beams) continue;
+        std::vector<std::pair<double, Index>> near;
+        for (const Index j : list.row(i)) {
+            if (j == i) continue;
+            const auto& ji = joined[i];
+            if (std::find(ji.begin(), ji.end(), j) != ji.end()) continue;
+            const double gap = (pos[i] - pos[j]).norm() - rad[i] - rad[j];
+            if (gap < r_max) near.emplace_back(gap, j);
+        }
+        std::sort(near.begin(), near.end());
+        for (const auto& [gap, j] : near) {
+            if (count[i] >= min_beams) break;
+            beams.i.push_back(std::min(i, j));
+            beams.j.push_back(std::max(i, j));
+            beams.length0.push_back((pos[i] - pos[j]).norm());
+            ++count[i];
+            ++count[j];
+            joined[i].push_back(j);
+            joined[j].push_back(i);
+        }
+    }
+    // Sorted by (i, j), as bond_touching_pairs leaves them.
+    std::vector<Index> order(static_cast<size_t>(beams.size()));
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+        return std::pair(beams.i[a], beams.j[a]) < std::pair(beams.i[b], beams.j[b]);
+    });
+    BeamStore sorted;
+    for (const Index k : order) {
+        sorted.i.push_back(beams.i[k]);
+        sorted.j.push_back(beams.j[k]);
+        sorted.length0.push_back(beams.length0[k]);
+    }
+    const Index added = sorted.size() - before;
+    beams = std::move(sorted);
+    measure_packing(body);
+    return added;
+}
+
 void measure_packing(Body& body) {
     const auto& pos = body.elements.position;
     const auto& rad = body.elements.radius;

@@ -23,6 +23,10 @@ struct PackingParams {
     std::uint64_t seed = 1;
     double packing_fraction = 0.64; ///< nominal fraction the radii are drawn for
     double bond_gap = 0.02; ///< pairs closer than this gap (relative to mean pair radius) bond
+    /// Floaters: elements with fewer beams are bonded to their nearest neighbours
+    /// (bond_floaters) after packing or loading; not part of the fingerprint, since a
+    /// body file keeps the body as packed.
+    int min_beams = 0;
     int max_iterations = 30000;
     double force_tolerance = 1e-3; ///< relative to k R_mean; beams start stress-free, so this only
                                    ///< sets how settled the packing is
@@ -39,6 +43,14 @@ Body pack(const PackingParams& params, const ProgressFn& progress = {});
 
 /// Joins every pair closer than the bond gap; fills body.beams and the report's beam figures.
 void bond_touching_pairs(Body& body, double bond_gap);
+
+/// Floater elimination, as a bonded-particle genesis does (Potyondy and Cundall 2004):
+/// every element with fewer than min_beams beams is joined to its nearest neighbours
+/// (smallest gap first, ties by index; within one largest radius of gap) by beams of
+/// rest length their distance, until it has min_beams. Elements are taken in index
+/// order, and the beams stay sorted by (i, j). Returns the beams added; 0 leaves the
+/// body as it is.
+Index bond_floaters(Body& body, int min_beams);
 
 /// Fills the report's figures (fraction, coordination, overlaps) from elements and beams.
 void measure_packing(Body& body);

@@ -121,6 +121,7 @@ nlohmann::json calibrate_beams(const RunOptions& options, const Prepared& prep,
     if (c.string("calibration.test").empty()) {
         // The built-in test on the case's body.
         core::Body body = core::pack(prep.packing);
+        core::bond_floaters(body, prep.packing.min_beams);
         j["n_elements"] = body.elements.size();
         cal = mechanics::calibrate(body, e, nu, start, c.real("calibration.tolerance"), note);
     } else {

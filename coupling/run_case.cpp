@@ -135,11 +135,11 @@ RunResult run_case(const RunOptions& options) {
                           [&](double f, const std::string& what) { progress.update(f, what); });
         progress.done("(" + std::to_string(body.elements.size()) + " elements)");
     }
-    core::make_sets(c, body);
-    check_thermal_sets(c, body);
-
     // The body file keeps the body as packed (the scene moves it onto the workpiece).
     if (!body_path.empty() && body_source == "packed") viz::save_body(body, body_path);
+    const Index floater_beams = core::bond_floaters(body, prep.packing.min_beams);
+    core::make_sets(c, body);
+    check_thermal_sets(c, body);
     // The scene is built before the results directory is written: its builders check
     // what needs the body (the sets of conditions and measures, heated regions).
     std::unique_ptr<Scene> scene;
@@ -161,6 +161,7 @@ RunResult run_case(const RunOptions& options) {
     s["body_source"] = body_source;
     s["n_elements"] = r.n_elements;
     s["n_beams"] = r.n_beams;
+    if (prep.packing.min_beams > 0) s["floater_beams"] = floater_beams;
     s["effects"] = prep.effects;
     s["t_end_s"] = t_end;
     s["keys"] = c.given();

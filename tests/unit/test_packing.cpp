@@ -85,3 +85,70 @@ TEST(Packing, CountFromRadiusAndBack) {
     const double r = mean_radius_for_count(s, 41671, 0.25, 0.64);
     EXPECT_EQ(count_for_mean_radius(s, r, 0.25, 0.64), 41671);
 }
+
+namespace {
+std::vector<int> beam_counts(const Body& b) {
+    std::vector<int> n(static_cast<size_t>(b.elements.size()), 0);
+    for (Index k = 0; k < b.beams.size(); ++k) {
+        ++n[b.beams.i[k]];
+        ++n[b.beams.j[k]];
+    }
+    return n;
+}
+} // namespace
+
+// Floater elimination: a rattler is joined to its nearest neighbours by gap, the
+// beams stay sorted and stress-free, nothing else changes, and 0 does nothing.
+TEST(Packing, FloatersAreBondedToTheirNearestNeighbours) {
+    Body b;
+    const double r = 1e-6;
+    // A bonded row 0-1-2 along x, a floater 3 above it (gaps 0.24 r to 1, 0.72 r to 0,
+    // 1.26 r to 2: out of reach) and element 4 beyond a radius of gap from everything.
+    for (const Vec3& x : {Vec3(0, 0, 0), Vec3(2 * r, 0, 0), Vec3(4 * r, 0, 0),
+                          Vec3(1.6 * r, 0, 2.2 * r), Vec3(20 * r, 0, 0)}) {
+        b.elements.position.push_back(x);
+        b.elements.radius.push_back(r);
+    }
+    b.beams.i = {0, 1};
+    b.beams.j = {1, 2};
+    b.beams.length0 = {2 * r, 2 * r};
+    Body same = b;
+    EXPECT_EQ(bond_floaters(same, 0), 0);
+    EXPECT_EQ(same.beams.i, b.beams.i);
+
+    EXPECT_EQ(bond_floaters(b, 2), 2);
+    // In index order: 0 (one beam) joins 3, its only neighbour in reach; 1 has two;
+    // 2 has nobody in reach; 3 (one beam now) joins 1, the smaller gap; 4 stays alone.
+    EXPECT_EQ(b.beams.i, (std::vector<Index>{0, 0, 1, 1}));
+    EXPECT_EQ(b.beams.j, (std::vector<Index>{1, 3, 2, 3}));
+    const auto& x = b.elements.position;
+    EXPECT_EQ(b.beams.length0[1], (x[3] - x[0]).norm());
+    EXPECT_EQ(b.beams.length0[3], (x[3] - x[1]).norm());
+    EXPECT_EQ(beam_counts(b), (std::vector<int>{2, 3, 1, 2, 0}));
+    EXPECT_EQ(b.report.n_beams, 4);
+}
+
+TEST(Packing, AfterFloaterEliminationEveryElementHasItsBeams) {
+    Body b = pack(small_half_sphere());
+    const std::vector<int> before = beam_counts(b);
+    ASSERT_GT(std::count_if(before.begin(), before.end(), [](int c) { return c < 3; }), 0);
+    std::vector<std::pair<Index, Index>> kept;
+    for (Index k = 0; k < b.beams.size(); ++k)
+        kept.emplace_back(b.beams.i[k], b.beams.j[k]);
+    const Index added = bond_floaters(b, 3);
+    const std::vector<int> after = beam_counts(b);
+    EXPECT_EQ(b.beams.size(), static_cast<Index>(kept.size()) + added);
+    for (const int c : after)
+        EXPECT_GE(c, 3);
+    for (Index k = 0; k + 1 < b.beams.size(); ++k)
+        EXPECT_LT(std::pair(b.beams.i[k], b.beams.j[k]),
+                  std::pair(b.beams.i[k + 1], b.beams.j[k + 1]));
+    // Every beam of the packing is still there, with its length.
+    for (const auto& [i, j] : kept) {
+        bool found = false;
+        for (Index k = 0; k < b.beams.size() && !found; ++k)
+            found = b.beams.i[k] == i && b.beams.j[k] == j;
+        EXPECT_TRUE(found) << i << "-" << j;
+    }
+    EXPECT_EQ(bond_floaters(b, 3), 0);
+}
