@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <stdexcept>
 
 namespace abrade::coupling {
@@ -91,6 +92,24 @@ void check_thermal_sets(const core::CaseFile& c, const core::Body& body) {
         if (body.sets.get(name).empty())
             c.fail("thermal.fixed_sets", "set '" + name + "' is empty");
     }
+}
+
+double contact_layer_temperature(std::span<const Vec3> x, std::span<const double> radius,
+                                 const std::vector<unsigned char>& fixed,
+                                 const std::vector<unsigned char>& third,
+                                 const std::vector<double>& temperature, double depth) {
+    const auto grain = [&](size_t e) { return !third[e] && !mechanics::removed(fixed[e]); };
+    double lowest = kInf;
+    for (size_t e = 0; e < x.size(); ++e)
+        if (grain(e)) lowest = std::min(lowest, x[e].z() - radius[e]);
+    double sum = 0.0, volume = 0.0;
+    for (size_t e = 0; e < x.size(); ++e)
+        if (grain(e) && x[e].z() - radius[e] <= lowest + depth) {
+            const double v = radius[e] * radius[e] * radius[e];
+            sum += v * temperature[e];
+            volume += v;
+        }
+    return volume > 0 ? sum / volume : std::numeric_limits<double>::quiet_NaN();
 }
 
 double isotherm_height(const core::Body& body, const std::vector<double>& t, double level,

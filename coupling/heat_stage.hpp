@@ -25,6 +25,15 @@ void check_thermal_keys(const core::CaseFile& c, const core::Shape& shape);
 /// The sets the [thermal] keys name exist in the body and are not empty.
 void check_thermal_sets(const core::CaseFile& c, const core::Body& body);
 
+/// The contact layer's temperature: the volume-weighted mean over the grain's elements
+/// (not third body, not removed) whose lowest point is within `depth` of the lowest
+/// one's. A field reading of the contact's heat, as a pyrometer's spot averages it:
+/// unlike the hottest element's, it does not hang on which element tears off when.
+double contact_layer_temperature(std::span<const Vec3> x, std::span<const double> radius,
+                                 const std::vector<unsigned char>& fixed,
+                                 const std::vector<unsigned char>& third,
+                                 const std::vector<double>& temperature, double depth);
+
 /// Highest point of the isotherm T = level, interpolated along the intact beams whose
 /// ends straddle it (0 when no element reaches it); reference positions.
 double isotherm_height(const core::Body& body, const std::vector<double>& temperature, double level,

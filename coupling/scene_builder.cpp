@@ -105,6 +105,9 @@ void publish(Scene& s) {
                                  {"grain_internal_kinetic_to_elastic", "-",
                                   "grain_internal_kinetic_to_elastic"},
                                  {"workpiece_force", "N", "workpiece_force_N"}});
+    if (s.mech && s.mech->settling && s.heat)
+        cols.push_back(
+            {"contact_layer_temperature", "K", "contact_layer_temperature_C", 1.0, -kZeroCelsius});
     if (s.mech && s.mech->descent)
         cols.push_back({"descent_velocity", "m/s", "descent_velocity_m_s"});
     // A case's own planes: each one's reaction (the paper's workpiece keeps its series).

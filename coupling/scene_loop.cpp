@@ -74,6 +74,10 @@ void output(Scene& s, double t) {
         row.insert(row.end(),
                    {a, std::sqrt(a / kPi), grain, internal, s.mech->take_workpiece_force()});
     }
+    if (s.mech && s.mech->settling && s.heat)
+        row.push_back(contact_layer_temperature(
+            s.mech->s.x, s.body.elements.radius, s.mech->s.fixed, s.wear->third(),
+            s.heat->temperatures(), 2.0 * s.body.report.mean_radius));
     if (s.mech && s.mech->descent) row.push_back(s.mech->descent->velocity());
     if (s.mech && s.mech->laws.plane && !s.c.names("plane").empty())
         for (const double f : s.mech->contacts->plane_forces(s.mech->s))
@@ -113,6 +117,25 @@ nlohmann::json measures(Scene& s) {
         m["steps"] = s.heat->solver().stats().steps;
     }
     m["scene_setup_wall_s"] = s.setup_s;
+    // The contact layer's temperature over the sliding (the rows after t = 0): its
+    // largest and its mean, in C.
+    const auto& table = s.output.series;
+    for (size_t k = 0; k < table.columns().size(); ++k) {
+        if (table.columns()[k].name != "contact_layer_temperature") continue;
+        double top = -kInf, sum = 0.0;
+        int n = 0;
+        for (size_t r = 1; r < table.rows(); ++r) {
+            const double t = table.values()[r * table.columns().size() + k];
+            if (std::isnan(t)) continue;
+            top = std::max(top, t);
+            sum += t;
+            ++n;
+        }
+        if (n > 0) {
+            m["contact_layer_peak_temperature_C"] = top - kZeroCelsius;
+            m["contact_layer_mean_temperature_C"] = sum / n - kZeroCelsius;
+        }
+    }
     // The set measures' last row, in series.csv's units: what a test or a
     // calibration reads from a run.
     if (s.measures && s.output.series.rows() > 0) {

@@ -10,3 +10,4 @@ abrade_test(unit_mechanics unit SOURCES test_adhesion.cpp test_integrator.cpp te
             test_workpiece_planes.cpp test_servo_descent.cpp test_energy_watch.cpp
             test_escape_guard.cpp test_damping.cpp test_thread_pilot.cpp
             LIBS abrade_mechanics)
+abrade_test(unit_coupling unit SOURCES test_contact_layer.cpp LIBS abrade_coupling)

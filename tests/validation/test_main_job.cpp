@@ -39,6 +39,11 @@ nlohmann::json run(const char* name, double partition) {
                 s["friction_work_J"].get<double>(), s["kinetic_to_elastic_max"].get<double>(),
                 s["grain_kinetic_to_elastic_max"].get<double>(),
                 1e3 * s["settle_contact_period_s"].get<double>(), s["settle_wall_s"].get<double>());
+    std::printf("%s: grain kinetic / elastic about its descent at most %.3g; contact layer %.0f C "
+                "at most, %.0f C on average; %d beams join the packing's floaters\n",
+                name, s["grain_internal_kinetic_to_elastic_max"].get<double>(),
+                s["contact_layer_peak_temperature_C"].get<double>(),
+                s["contact_layer_mean_temperature_C"].get<double>(), s["floater_beams"].get<int>());
     std::printf("%s settled: %d touching, patch radius %.3g um against Hertz's %.3g um\n", name,
                 s["settle_touching_elements"].get<int>(),
                 s["settle_contact_radius_um"].get<double>(),

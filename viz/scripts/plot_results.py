@@ -5,7 +5,8 @@ Usage: /usr/bin/python3 viz/scripts/plot_results.py RESULTS_DIR [--out DIR]
 
 Reads RESULTS_DIR/series.csv and summary.json and writes, for the measures the
 run has: wear.png (wear volume over time, with the paper's points for WFA and SG),
-temperature.png (peak temperature and 200 C isotherm height over time),
+temperature.png (peak temperature, in a settled scene the contact layer's, and the
+200 C isotherm height over time),
 beams.png (broken beams and third-body elements over time), contact.png in a
 settled scene (the contact patch's radius and the touching elements over time),
 and, from results.h5 when the run computed temperatures, profile.png (temperature along the grain axis,
@@ -71,6 +72,10 @@ def main():
     if "peak_temperature_C" in s:
         fig, ax = plt.subplots(figsize=(6, 4))
         ax.plot(t_ms, s["peak_temperature_C"], color="C3", label="peak temperature")
+        if "contact_layer_temperature_C" in s:
+            ax.plot(t_ms, s["contact_layer_temperature_C"], color="C1",
+                    label="contact layer (mean)")
+            ax.legend(fontsize=7, loc="lower right")
         ax.set_xlabel("time [ms]")
         ax.set_ylabel("peak temperature [$^\\circ$C]", color="C3")
         ax2 = ax.twinx()
