@@ -2,7 +2,8 @@
 // and its SG twin, settled, friction-heated, melting. What must hold: the workpiece
 // carries the load when sliding starts, the heat is (1 - R_w) times the applied
 // friction's work, the grain heats past 200 C and wears, no intact element stays
-// above the melting point; both grains' third body comes from the contact; without the
+// above the melting point; the grain's kinetic energy about its descent stays under 1 %
+// of its elastic; both grains' third body comes from the contact; without the
 // friction's heat it wears less than 5 % of that, without the workpiece nothing. The
 // figures against the tribometer are printed (docs/validation.md), not asserted; so
 // is SG against WFA: the issue asks that SG wear less, and this scene has SG wear 1.6
@@ -58,6 +59,10 @@ nlohmann::json run(const char* name, double partition) {
     // Molten third body is carried off: what stays in the scene stays solid.
     EXPECT_LE(s["peak_third_body_temperature_C"].get<double>(), 2072.0) << name;
     EXPECT_GT(s["wear_volume_mm3"].get<double>(), 0.0) << name;
+    // Quasi-static after settling: the grain's kinetic energy about its descent
+    // stays under 1 % of its elastic (0.0051 / 0.0044; the descent's own, with the
+    // servo's mass, is the response time's knob and printed above).
+    EXPECT_LT(s["grain_internal_kinetic_to_elastic_max"].get<double>(), 0.01) << name;
     return s;
 }
 } // namespace
@@ -71,7 +76,7 @@ TEST(MainJob, PhysicalSceneWfaAndSg) {
                 wfa["third_body_from_the_contact_share"].get<double>(),
                 sg["third_body_from_the_contact_share"].get<double>());
     // The wear comes from the contact: the issue's location target, for both grains
-    // (87.1 % and 83.7 %, docs/validation.md). With the loaded cut's beams breakable
+    // (86.7 % and 83.8 %, docs/validation.md). With the loaded cut's beams breakable
     // SG's fell to 79.1 %: the cut, where the load enters, shed its own elements.
     EXPECT_GE(wfa["third_body_from_the_contact_share"].get<double>(), 0.8);
     EXPECT_GE(sg["third_body_from_the_contact_share"].get<double>(), 0.8);

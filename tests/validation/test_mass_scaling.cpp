@@ -5,8 +5,9 @@
 // of the mean temperature of the grain's lowest element diameter), a field reading;
 // the hottest intact element's peak is printed, not asserted: it is one element's
 // race between heating and tearing off, and misses the target (measured with the
-// packing's floaters bonded: wear +2.1 %, contact layer +0.5 %, hottest element
-// -39 %; docs/validation.md). Before the floaters were bonded the hottest element
+// packing's floaters bonded and damping 0.9: wear +5.2 %, contact layer +0.6 %,
+// hottest element -11 %; a quarter of the servo's time -5.6 %, -0.1 %, +17 %;
+// docs/validation.md). Before the floaters were bonded the hottest element
 // was a rattler, which cannot tear off and heated to the melting point in every run.
 // The second test holds the servo's response time to the same bound.
 #include "tests/test_util.hpp"
