@@ -106,7 +106,9 @@ void restore_checkpoint(Scene& s, const fs::path& from) {
         std::ostringstream os;
         os.precision(17);
         os << "restart: the checkpoint's time step " << k.dt << " s differs from the case's "
-           << s.dt << " s (keep run.dt / run.dt_factor)";
+           << s.dt
+           << " s (keep run.dt / run.dt_factor, and with micro.mass_scaling = \"wave\" "
+              "micro.contact_time, which follows run.t_end unless given)";
         refuse(os.str());
     }
     if (k.step > s.n_steps) refuse("restart: the checkpoint is past run.t_end");

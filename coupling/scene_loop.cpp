@@ -243,14 +243,16 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
             }
             if (!s.heat && boundary) sweep_debris(s);
             if (s.mech) s.mech->after_step(step, t, s.wear->third());
-            const bool out_now =
-                t >= static_cast<double>(s.next_output) * dt_out - 0.5 * s.dt || step == s.n_steps;
+            // The last step writes a row too; only a row on the output grid moves it on,
+            // so a run continued from this one's end keeps the grid's next row.
+            const bool due = t >= static_cast<double>(s.next_output) * dt_out - 0.5 * s.dt;
+            const bool out_now = due || step == s.n_steps;
             // A stop request waits for the coupling boundary, where the state is whole.
             stopped = boundary ? core::stop_requested() : 0;
             const bool rest = boundary && s.mech && s.mech->at_rest();
             if (out_now || stopped || rest) {
                 output(s, t);
-                if (out_now) ++s.next_output;
+                if (due) ++s.next_output;
                 std::ostringstream text;
                 text.precision(3);
                 text << "t = " << t * 1e3 << " ms, " << step << " steps, "

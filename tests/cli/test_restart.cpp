@@ -12,6 +12,7 @@
 #include <chrono>
 #include <csignal>
 #include <map>
+#include <sstream>
 #include <string_view>
 #include <sys/wait.h>
 #include <thread>
@@ -139,6 +140,27 @@ TEST(Restart, HalfAndHalfIsBitForBitInACoupledRunWithBreakage) {
     EXPECT_EQ(read_file(dir / "full/vtk/elements.pvd"), read_file(dir / "half/vtk/elements.pvd"));
     EXPECT_EQ(read_file(dir / "rest/vtk/elements.pvd").find("elements_000002.vtp"),
               std::string::npos);
+}
+
+// A run that ended between two output rows (0.12 ms: on the coupling grid, off the
+// 0.05 ms output grid) continued to the end writes every row of the grid after it:
+// the same series as the whole run, with the first run's own last row between.
+TEST(Restart, ContinuedFromAnEndOffTheOutputGridKeepsTheGridsRows) {
+    const fs::path dir = temp_dir("restart_off_grid");
+    write_file(dir / "case.toml", small_coupled_case("restart_off_grid"));
+    run(dir, "-o " + (dir / "full").string());
+    run(dir, "-o " + (dir / "part").string() + " --set run.t_end=0.12ms");
+    run(dir,
+        "-o " + (dir / "rest").string() + " --restart " + (dir / "part/checkpoint.h5").string());
+    std::istringstream rest(read_file(dir / "rest/series.csv"));
+    std::string line, without_part_end;
+    int rows = 0;
+    while (std::getline(rest, line)) {
+        ++rows;
+        if (rows != 5) without_part_end += line + "\n"; // header, 0, 0.05, 0.1, then 0.12 ms
+    }
+    EXPECT_EQ(rows, 7);
+    EXPECT_EQ(without_part_end, read_file(dir / "full/series.csv"));
 }
 
 // Pair friction's springs are state too: the same run with them, stopped and
