@@ -161,7 +161,17 @@ RunResult run_case(const RunOptions& options) {
     s["body_source"] = body_source;
     s["n_elements"] = r.n_elements;
     s["n_beams"] = r.n_beams;
-    if (prep.packing.min_beams > 0) s["floater_beams"] = floater_beams;
+    if (prep.packing.min_beams > 0) {
+        s["floater_beams"] = floater_beams;
+        // Elements still short of body.min_beams: nobody within a radius of gap.
+        std::vector<int> beams_of(static_cast<size_t>(body.elements.size()), 0);
+        for (Index k = 0; k < body.beams.size(); ++k) {
+            ++beams_of[body.beams.i[k]];
+            ++beams_of[body.beams.j[k]];
+        }
+        s["floaters_left"] = std::count_if(beams_of.begin(), beams_of.end(),
+                                           [&](int n) { return n < prep.packing.min_beams; });
+    }
     s["effects"] = prep.effects;
     s["t_end_s"] = t_end;
     s["keys"] = c.given();

@@ -50,6 +50,7 @@ nlohmann::json run(const char* name, double partition) {
                 s["settle_contact_radius_um"].get<double>(),
                 s["hertz_contact_radius_um"].get<double>());
     EXPECT_GE(s["settle_workpiece_share"].get<double>(), 0.99) << name;
+    EXPECT_EQ(s["floaters_left"].get<int>(), 0) << name; // every element has three beams
     const double work = s["friction_work_J"];
     EXPECT_NEAR(s["friction_heat_J"].get<double>() + s["friction_heat_dropped_J"].get<double>(),
                 partition * work, 1e-6 * partition * work)
