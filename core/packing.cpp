@@ -237,8 +237,8 @@ void bond_touching_pairs(Body& body, double bond_gap) {
     measure_packing(body);
 }
 
-Index bond_floaters(Body& body, int min_beams) {
-    if (min_beams <= 0) return 0;
+FloaterBonds bond_floaters(Body& body, int min_beams) {
+    if (min_beams <= 0) return {};
     const auto& pos = body.elements.position;
     const auto& rad = body.elements.radius;
     const Index n = body.elements.size();
@@ -251,7 +251,11 @@ Index bond_floaters(Body& body, int min_beams) {
         joined[beams.i[k]].push_back(beams.j[k]);
         joined[beams.j[k]].push_back(beams.i[k]);
     }
-    if (std::none_of(count.begin(), count.end(), [&](int c) { return c < min_beams; })) return 0;
+    const auto short_of = [&] {
+        return static_cast<Index>(
+            std::count_if(count.begin(), count.end(), [&](int c) { return c < min_beams; }));
+    };
+    if (short_of() == 0) return {};
     double r_max = 0.0;
     for (Index i = 0; i < n; ++i)
         r_max = std::max(r_max, rad[i]);
@@ -291,10 +295,10 @@ Index bond_floaters(Body& body, int min_beams) {
         sorted.j.push_back(beams.j[k]);
         sorted.length0.push_back(beams.length0[k]);
     }
-    const Index added = sorted.size() - before;
+    const FloaterBonds result{sorted.size() - before, short_of()};
     beams = std::move(sorted);
     measure_packing(body);
-    return added;
+    return result;
 }
 
 void measure_packing(Body& body) {

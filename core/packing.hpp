@@ -48,9 +48,12 @@ void bond_touching_pairs(Body& body, double bond_gap);
 /// every element with fewer than min_beams beams is joined to its nearest neighbours
 /// (smallest gap first, ties by index; within one largest radius of gap) by beams of
 /// rest length their distance, until it has min_beams. Elements are taken in index
-/// order, and the beams stay sorted by (i, j). Returns the beams added; 0 leaves the
-/// body as it is.
-Index bond_floaters(Body& body, int min_beams);
+/// order, and the beams stay sorted by (i, j). min_beams 0 leaves the body as it is.
+struct FloaterBonds {
+    Index added = 0; ///< beams added
+    Index left = 0;  ///< elements still short of min_beams: nobody within reach
+};
+FloaterBonds bond_floaters(Body& body, int min_beams);
 
 /// Fills the report's figures (fraction, coordination, overlaps) from elements and beams.
 void measure_packing(Body& body);

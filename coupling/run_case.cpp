@@ -137,7 +137,7 @@ RunResult run_case(const RunOptions& options) {
     }
     // The body file keeps the body as packed (the scene moves it onto the workpiece).
     if (!body_path.empty() && body_source == "packed") viz::save_body(body, body_path);
-    const Index floater_beams = core::bond_floaters(body, prep.packing.min_beams);
+    const core::FloaterBonds floaters = core::bond_floaters(body, prep.packing.min_beams);
     core::make_sets(c, body);
     check_thermal_sets(c, body);
     // The scene is built before the results directory is written: its builders check
@@ -162,15 +162,8 @@ RunResult run_case(const RunOptions& options) {
     s["n_elements"] = r.n_elements;
     s["n_beams"] = r.n_beams;
     if (prep.packing.min_beams > 0) {
-        s["floater_beams"] = floater_beams;
-        // Elements still short of body.min_beams: nobody within a radius of gap.
-        std::vector<int> beams_of(static_cast<size_t>(body.elements.size()), 0);
-        for (Index k = 0; k < body.beams.size(); ++k) {
-            ++beams_of[body.beams.i[k]];
-            ++beams_of[body.beams.j[k]];
-        }
-        s["floaters_left"] = std::count_if(beams_of.begin(), beams_of.end(),
-                                           [&](int n) { return n < prep.packing.min_beams; });
+        s["floater_beams"] = floaters.added;
+        s["floaters_left"] = floaters.left;
     }
     s["effects"] = prep.effects;
     s["t_end_s"] = t_end;

@@ -119,18 +119,22 @@ nlohmann::json measures(Scene& s) {
     m["scene_setup_wall_s"] = s.setup_s;
     // The contact layer's temperature over the sliding (the rows after t = 0): its
     // largest and its mean, in C.
-    const auto& table = s.output.series;
-    for (size_t k = 0; k < table.columns().size(); ++k) {
-        if (table.columns()[k].name != "contact_layer_temperature") continue;
+    const auto& columns = s.output.series.columns();
+    const auto layer =
+        std::find_if(columns.begin(), columns.end(), [](const core::SeriesColumn& c) {
+            return c.name == "contact_layer_temperature";
+        });
+    if (layer != columns.end()) {
+        const std::vector<double> rows =
+            s.output.series.column(static_cast<size_t>(layer - columns.begin()));
         double top = -kInf, sum = 0.0;
         int n = 0;
-        for (size_t r = 1; r < table.rows(); ++r) {
-            const double t = table.values()[r * table.columns().size() + k];
-            if (std::isnan(t)) continue;
-            top = std::max(top, t);
-            sum += t;
-            ++n;
-        }
+        for (size_t r = 1; r < rows.size(); ++r)
+            if (!std::isnan(rows[r])) {
+                top = std::max(top, rows[r]);
+                sum += rows[r];
+                ++n;
+            }
         if (n > 0) {
             m["contact_layer_peak_temperature_C"] = top - kZeroCelsius;
             m["contact_layer_mean_temperature_C"] = sum / n - kZeroCelsius;

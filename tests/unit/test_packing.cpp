@@ -113,10 +113,12 @@ TEST(Packing, FloatersAreBondedToTheirNearestNeighbours) {
     b.beams.j = {1, 2};
     b.beams.length0 = {2 * r, 2 * r};
     Body same = b;
-    EXPECT_EQ(bond_floaters(same, 0), 0);
+    EXPECT_EQ(bond_floaters(same, 0).added, 0);
     EXPECT_EQ(same.beams.i, b.beams.i);
 
-    EXPECT_EQ(bond_floaters(b, 2), 2);
+    const FloaterBonds two = bond_floaters(b, 2);
+    EXPECT_EQ(two.added, 2);
+    EXPECT_EQ(two.left, 2); // 2 and 4: nobody in reach
     // In index order: 0 (one beam) joins 3, its only neighbour in reach; 1 has two;
     // 2 has nobody in reach; 3 (one beam now) joins 1, the smaller gap; 4 stays alone.
     EXPECT_EQ(b.beams.i, (std::vector<Index>{0, 0, 1, 1}));
@@ -135,7 +137,9 @@ TEST(Packing, AfterFloaterEliminationEveryElementHasItsBeams) {
     std::vector<std::pair<Index, Index>> kept;
     for (Index k = 0; k < b.beams.size(); ++k)
         kept.emplace_back(b.beams.i[k], b.beams.j[k]);
-    const Index added = bond_floaters(b, 3);
+    const FloaterBonds three = bond_floaters(b, 3);
+    EXPECT_EQ(three.left, 0);
+    const Index added = three.added;
     const std::vector<int> after = beam_counts(b);
     EXPECT_EQ(b.beams.size(), static_cast<Index>(kept.size()) + added);
     for (const int c : after)
@@ -150,5 +154,5 @@ TEST(Packing, AfterFloaterEliminationEveryElementHasItsBeams) {
             found = b.beams.i[k] == i && b.beams.j[k] == j;
         EXPECT_TRUE(found) << i << "-" << j;
     }
-    EXPECT_EQ(bond_floaters(b, 3), 0);
+    EXPECT_EQ(bond_floaters(b, 3).added, 0);
 }
