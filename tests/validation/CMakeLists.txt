@@ -19,7 +19,7 @@ add_dependencies(validation_main_job abrade)
 abrade_test(validation_mass_scaling study SOURCES test_mass_scaling.cpp
             LIBS nlohmann_json::nlohmann_json TIMEOUT 1800)
 add_dependencies(validation_mass_scaling abrade)
-# Issue 19's prediction, the two calibrated half spheres at once (about 30-45 minutes):
+# Issue 19's prediction, the two calibrated half spheres at once (about 40 minutes):
 # label study too.
 abrade_test(validation_prediction study SOURCES test_prediction.cpp
             LIBS nlohmann_json::nlohmann_json TIMEOUT 5400)

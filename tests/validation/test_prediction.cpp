@@ -9,13 +9,12 @@
 // the workpiece. The figures against the tribometer are printed, not asserted: near
 // the fit the wear scatters by a factor of two between neighbouring strengths (0.5 /
 // 0.51 / 0.53: 2.57 / 1.32 / 1.39e-4 mm3), so WFA's 1.32e-4 misses its 2.02e-4 by 35 %,
-// and SG's prediction misses its 1.23e-4 by -96 % (docs/validation.md).
+// and SG's prediction misses its 1.23e-4 by -95.5 % (docs/validation.md).
 #include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <thread>
 
 using namespace abrade::test;
@@ -27,7 +26,7 @@ struct CaseRun {
     CommandResult result;
 };
 
-CaseRun start(const char* name) {
+CaseRun run_case_file(const char* name) {
     const fs::path file = source_dir() / "cases" / (std::string(name) + ".toml");
     CaseRun r{temp_dir(name), {}};
     r.result =
@@ -63,8 +62,8 @@ nlohmann::json check(const CaseRun& r, const char* name, double partition) {
 
 TEST(Prediction, SgWearsLessThanWfaFromWfasFit) {
     CaseRun wfa, sg;
-    std::thread other([&] { sg = start("grain_calibrated_sg_half_sphere"); });
-    wfa = start("grain_calibrated_wfa_half_sphere");
+    std::thread other([&] { sg = run_case_file("grain_calibrated_sg_half_sphere"); });
+    wfa = run_case_file("grain_calibrated_wfa_half_sphere");
     other.join();
     const auto w = check(wfa, "WFA", 0.52), g = check(sg, "SG", 0.46);
     const double v_wfa = w["wear_volume_mm3"], v_sg = g["wear_volume_mm3"];
