@@ -264,6 +264,11 @@ std::vector<KeySpec> make_keys() {
     positive(add("load.pressure", T::Real, "Pa", "105e6", "p_r on the pressure surface."));
     positive(add("load.pressure_radius", T::Real, "m", "",
                  "R_ps: F = p_r pi R_ps^2 (default: the radius of the body's flat top)."));
+    add("load.share", T::String, "-", "\"equal\"",
+        "How F is shared over the pressure surface: equal (the paper's uniform pressure) or "
+        "boussinesq (each element R_i^2 z^3 / rho^5 from the body's lowest point: the "
+        "traction a point contact passes across a cut of a larger grain).")
+        .choices = {"boussinesq", "equal"};
     positive(add("load.descent_speed", T::Real, "m/s", "1.0",
                  "servo_descent: how fast the grain comes down when nothing holds it (the "
                  "servo's speed under the whole load)."));

@@ -1,6 +1,7 @@
 #include "coupling/effect_builders.hpp"
 
 #include "coupling/scene.hpp"
+#include "mechanics/load_shares.hpp"
 #include "thermal/contact_radius.hpp"
 
 #include <algorithm>
@@ -79,15 +80,35 @@ void build_pair_friction(Scene& s) {
     s.mech->laws.pair_friction = PairFriction(s.mech->contact);
 }
 
-// The load on the pressure surface, shared equally; those elements are held in x, y
-// and rotation (the rigid wheel).
+// The load on the pressure surface, shared by load.share (load_shares.hpp); those
+// elements are held in x, y and rotation (the rigid wheel).
 void build_load(Scene& s) {
     MechanicsStage& m = *s.mech;
     const auto& ps = s.body.sets.get("pressure_surface");
     const double r_ps = s.c.real_if("load.pressure_radius").value_or(s.body.shape.top_radius());
     m.total_load = s.c.real("load.pressure") * kPi * r_ps * r_ps;
-    for (const Index i : ps) {
-        m.load[i] = Vec3(0, 0, -m.total_load / static_cast<double>(ps.size()));
+    std::vector<double> share;
+    if (s.c.string("load.share") == "boussinesq") {
+        // The point force at the body's lowest point: where it settles on the workpiece.
+        const auto& e = s.body.elements;
+        Index low = 0;
+        for (Index i = 1; i < e.size(); ++i)
+            if (e.position[i].z() - e.radius[i] < e.position[low].z() - e.radius[low]) low = i;
+        const Vec3 point = e.position[low] - Vec3(0, 0, e.radius[low]);
+        std::vector<Vec3> centre;
+        std::vector<double> radius;
+        for (const Index i : ps) {
+            centre.push_back(e.position[i]);
+            radius.push_back(e.radius[i]);
+        }
+        share = boussinesq_shares(centre, radius, point);
+    }
+    for (size_t k = 0; k < ps.size(); ++k) {
+        const Index i = ps[k];
+        // Equal: the load over the count, as it always was (the paper's cases' bits).
+        const double f =
+            share.empty() ? m.total_load / static_cast<double>(ps.size()) : m.total_load * share[k];
+        m.load[i] = Vec3(0, 0, -f);
         m.s.fixed[i] = FixX | FixY | FixRotation;
     }
 }

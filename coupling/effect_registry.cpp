@@ -153,11 +153,12 @@ std::vector<Effect> make_registry() {
          true,
          build_pair_friction});
     add({"load",
-         "total force p_r pi R_ps^2 on the pressure surface, held in x, y and rotation",
+         "total force p_r pi R_ps^2 on the pressure surface (shared equally or as Boussinesq's "
+         "traction), held in x, y and rotation",
          "mechanics",
          {},
          {},
-         {"load.pressure", "load.pressure_radius"},
+         {"load.pressure", "load.pressure_radius", "load.share"},
          "",
          true,
          build_load,

@@ -5,6 +5,7 @@ add_library(abrade_mechanics
   damping.cpp
   escape_guard.cpp
   set_loads.cpp
+  load_shares.cpp
   servo_descent.cpp
   integrator.cpp
   wear_contacts.cpp

@@ -8,6 +8,6 @@ abrade_test(unit_thermal unit SOURCES test_property_table.cpp test_thermal_jacob
             LIBS abrade_thermal)
 abrade_test(unit_mechanics unit SOURCES test_adhesion.cpp test_integrator.cpp test_thread_shares.cpp
             test_workpiece_planes.cpp test_servo_descent.cpp test_energy_watch.cpp
-            test_escape_guard.cpp test_damping.cpp test_thread_pilot.cpp
+            test_escape_guard.cpp test_damping.cpp test_thread_pilot.cpp test_load_shares.cpp
             LIBS abrade_mechanics)
 abrade_test(unit_coupling unit SOURCES test_contact_layer.cpp LIBS abrade_coupling)
