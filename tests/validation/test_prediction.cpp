@@ -1,15 +1,16 @@
-// Issue 19's prediction (label study: the two calibrated half spheres, 41,671 elements
-// each, run at once on one thread each, about 40 minutes; CI leaves it out, run it
-// with ctest --test-dir build -L study -R Prediction): strength from material data
-// (Munro's flexural and compressive tables over temperature) times the one fitted
-// parameter, micro.failure_constant (0.51), fitted on the WFA tribometer's one-pass
-// wear at 30 m/s; SG takes WFA's fit with its table 2.2 times WFA's. What must hold:
-// SG wears less than WFA, the workpiece carries the load when sliding starts, and the
-// heat is (1 - R_w) times the friction work less what the interface limit passes to
-// the workpiece. The figures against the tribometer are printed, not asserted: near
-// the fit the wear scatters by a factor of two between neighbouring strengths (0.5 /
-// 0.51 / 0.53: 2.57 / 1.32 / 1.39e-4 mm3), so WFA's 1.32e-4 misses its 2.02e-4 by 35 %,
-// and SG's prediction misses its 1.23e-4 by -95.5 % (docs/validation.md).
+// Issue 19's prediction (label study; CI leaves it out, run it with ctest --test-dir
+// build -L study -R Prediction): strength from material data (Munro's flexural and
+// compressive tables over temperature) times the one fitted parameter,
+// micro.failure_constant, fitted on the WFA tribometer's one-pass wear at 30 m/s; SG
+// takes WFA's fit with its table 2.2 times WFA's. Two scenes, each with its own fit:
+// the whole half spheres at the paper's load over their flat top (0.51; 41,671
+// elements each, about 40 minutes) and the bottom zones at the tribometer's load,
+// their cut loaded by Boussinesq's traction (about 6 minutes), each pair run at once
+// on one thread each. What must hold: SG wears less than WFA, the workpiece carries
+// the load when sliding starts, and the heat is (1 - R_w) times the friction work less
+// what the interface limit passes to the workpiece. The figures against the
+// tribometer are printed, not asserted: the wear scatters between neighbouring
+// strengths and packings (docs/validation.md).
 #include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -58,12 +59,12 @@ nlohmann::json check(const CaseRun& r, const char* name, double partition) {
     EXPECT_GT(s["wear_volume_mm3"].get<double>(), 0.0) << name;
     return s;
 }
-} // namespace
 
-TEST(Prediction, SgWearsLessThanWfaFromWfasFit) {
+// Both grains of one scene at once; SG must wear less than WFA.
+void predict(const char* wfa_case, const char* sg_case) {
     CaseRun wfa, sg;
-    std::thread other([&] { sg = run_case_file("grain_calibrated_sg_half_sphere"); });
-    wfa = run_case_file("grain_calibrated_wfa_half_sphere");
+    std::thread other([&] { sg = run_case_file(sg_case); });
+    wfa = run_case_file(wfa_case);
     other.join();
     const auto w = check(wfa, "WFA", 0.52), g = check(sg, "SG", 0.46);
     const double v_wfa = w["wear_volume_mm3"], v_sg = g["wear_volume_mm3"];
@@ -72,4 +73,13 @@ TEST(Prediction, SgWearsLessThanWfaFromWfasFit) {
                 "the paper's model 15 %%)\n",
                 100 * (v_wfa / 2.02e-4 - 1), v_sg / v_wfa, 100 * (v_sg / 1.23e-4 - 1));
     EXPECT_LT(v_sg, v_wfa);
+}
+} // namespace
+
+TEST(Prediction, SgWearsLessThanWfaFromWfasFit) {
+    predict("grain_calibrated_wfa_half_sphere", "grain_calibrated_sg_half_sphere");
+}
+
+TEST(Prediction, BottomZoneSgWearsLessThanWfaFromWfasFit) {
+    predict("grain_calibrated_wfa", "grain_calibrated_sg");
 }
