@@ -303,8 +303,17 @@ void HeatStage::add_measures(nlohmann::json& m, const core::Body& body,
     const double stored = network_->enthalpy(temp.data(), initial_);
     m["energy_in_J"] = energy_in_;
     m["enthalpy_J"] = stored;
-    m["thermal_energy_balance_error"] =
-        energy_in_ != 0.0 ? std::abs(stored - energy_in_) / std::abs(energy_in_) : 0.0;
+    if (network_->any_fixed()) {
+        // Elements held at a temperature (thermal.fixed_sets, temperature conditions)
+        // take or give heat the sources do not book (their exchange at the coupling
+        // boundaries alone misses the interval's transient by orders of magnitude):
+        // no balance is claimed.
+        m["thermal_energy_balance_error"] = nullptr;
+        m["thermal_energy_balance_note"] = "not booked: elements held at a temperature";
+    } else {
+        m["thermal_energy_balance_error"] =
+            energy_in_ != 0.0 ? std::abs(stored - energy_in_) / std::abs(energy_in_) : 0.0;
+    }
     if (contact_conduction) m["conducting_contacts_max"] = conducting_max_;
     if (!heated_.empty()) {
         m["heated_elements"] = heated_.size();

@@ -15,6 +15,7 @@
 #include "thermal/heat_sources.hpp"
 #include "thermal/property_table.hpp"
 
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -52,6 +53,8 @@ class ThermalNetwork {
     }
     /// Elements held at their current temperature.
     void set_fixed(const std::vector<Index>& elements);
+    /// Whether any element is held at a temperature.
+    bool any_fixed() const { return std::find(fixed_.begin(), fixed_.end(), 1) != fixed_.end(); }
     /// Beams that no longer conduct (broken); empty: all conduct.
     void set_broken(std::span<const unsigned char> broken) { broken_ = broken; }
     /// Element pairs in contact that conduct (effect contact_conduction), each with

@@ -174,6 +174,10 @@ output_interval = "0.1 ms"
     for (const int i : held)
         EXPECT_DOUBLE_EQ(temp[static_cast<size_t>(i)], 293.15) << "element " << i;
     EXPECT_GT(*std::max_element(temp.begin(), temp.end()), 293.15 + 50.0);
+    // The held set takes heat the sources do not book: no balance is claimed.
+    const auto s = nlohmann::json::parse(read_file(dir / "summary.json"));
+    EXPECT_TRUE(s["thermal_energy_balance_error"].is_null());
+    EXPECT_EQ(s["thermal_energy_balance_note"], "not booked: elements held at a temperature");
 }
 
 // The element-stress criterion publishes what it reads: each element's neighbourhood
