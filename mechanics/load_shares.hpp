@@ -8,7 +8,7 @@
 // cut close above its contact. A bottom zone cut 42 um above a settled contact and
 // loaded uniformly sends its rim's load inward through a thin wedge and breaks
 // under the cut; the whole half sphere's stress across the same plane follows
-// Boussinesq's to 10-20 % (docs/validation.md, "The loaded cut's traction").
+// Boussinesq's within 25 % (docs/validation.md, "The loaded cut's traction").
 #include "core/types.hpp"
 
 #include <vector>
