@@ -20,7 +20,7 @@ abrade_test(validation_mass_scaling study SOURCES test_mass_scaling.cpp
             LIBS nlohmann_json::nlohmann_json TIMEOUT 1800)
 add_dependencies(validation_mass_scaling abrade)
 # Issue 19's prediction, each scene's two grains at once (half spheres about 40 minutes,
-# bottom zones about 6): label study too.
+# bottom zones about 8): label study too.
 abrade_test(validation_prediction study SOURCES test_prediction.cpp
             LIBS nlohmann_json::nlohmann_json TIMEOUT 5400)
 add_dependencies(validation_prediction abrade)
