@@ -6,6 +6,7 @@ add_library(abrade_mechanics
   escape_guard.cpp
   set_loads.cpp
   load_shares.cpp
+  pair_friction_lanes.cpp
   servo_descent.cpp
   integrator.cpp
   wear_contacts.cpp

@@ -316,7 +316,7 @@ template <class Block>
         lanes.mu[k] = third_body ? law.mu_third : law.mu_grain;
         if (sticky) buf.sticky |= 1u << k;
         lanes.stretch[k] = &stretch;
-        if (lanes.count == 4) {
+        if (lanes.count == kFrictionLanes) {
             block(buf);
             lanes.count = 0;
             buf.sticky = 0;
@@ -397,26 +397,12 @@ void WearContacts::add_block(ElementState& s, const FrictionRow& row, const Fric
         // elements: the same additions in the same order as add_terms (f -= normal,
         // torque += r * moment on i; f += normal, torque += r * moment on j), lane
         // after lane, without the round trip through FrictionOut and PairTerms.
-        using namespace avx2;
-        const FrictionLanes& lanes = buf.lanes;
-        const FrictionRegs g =
-            friction_block_regs(row, lanes, s.x.data(), s.v.data(), s.w.data(), radius_.data());
-        if (!g.touching) return;
-        __m256d normal[4], moment[4];
-        rows(g.normal, normal);
-        rows(g.moment, moment);
-        for (int k = 0; k < lanes.count; ++k) {
-            if (!(g.touching & (1u << k))) continue;
-            const Index i = lanes.i[k], j = lanes.j[k];
-            double* fi = fc_[i].data();
-            double* ti = s.torque[i].data();
-            double* fj = fc_[j].data();
-            double* tj = s.torque[j].data();
-            store3(fi, avx2::sub(load3(fi), normal[k]));
-            store3(ti, avx2::add(load3(ti), mul(_mm256_set1_pd(radius_[i]), moment[k])));
-            store3(fj, avx2::add(load3(fj), normal[k]));
-            store3(tj, avx2::add(load3(tj), mul(_mm256_set1_pd(radius_[j]), moment[k])));
-        }
+        if (pair_friction_wide())
+            friction_add_avx512(row, buf.lanes, s.x.data(), s.v.data(), s.w.data(), radius_.data(),
+                                fc_.data(), s.torque.data());
+        else
+            friction_add_avx2(row, buf.lanes, s.x.data(), s.v.data(), s.w.data(), radius_.data(),
+                              fc_.data(), s.torque.data());
         return;
     }
 #endif
@@ -462,7 +448,7 @@ void WearContacts::first_pass(const ElementState& s, Index a, Index b,
         if (terms & kAdhesion) adhesion_term_[e] = pt.adhesion;
         if (terms & kMoment) moment_term_[e] = pt.moment;
     };
-    // Pair friction's pairs stream through the law four at a time across the rows
+    // Pair friction's pairs stream through the law a block at a time across the rows
     // (one row holds a pair or two into later ranges: a block a row left most lanes
     // empty, and the thread with the most such pairs kept the others waiting at the
     // barrier after this pass). Each pair's terms go to its own slots, in any order.
@@ -496,7 +482,7 @@ void WearContacts::first_pass(const ElementState& s, Index a, Index b,
 void WearContacts::friction_rows(ElementState& s, Index a, Index b,
                                  const std::vector<unsigned char>& third) {
     const Vec3 none = Vec3::Zero();
-    // Pair friction's pairs within [a, b) stream through the law four at a time,
+    // Pair friction's pairs within [a, b) stream through the law a block (eight pairs) at a time,
     // across rows, in row order (each element's terms keep their order: its pairs
     // with lower elements, then its own row). A row is finished (its pairs into
     // later ranges from the buffers, then its sum into s.f) once every pair of the

@@ -181,16 +181,16 @@ class WearContacts final : public core::StateOwner {
     std::vector<PairConstants> pair_;
     /// With pair friction, per lower candidate the law's constants (friction_block).
     std::vector<FrictionPair> friction_pair_;
-    /// Up to four pairs on their way to the law: the lanes, each lane's candidate,
+    /// Up to eight pairs on their way to the law: the lanes, each lane's candidate,
     /// and bit k of sticky set when lane k's pair can pull (adhesion with a
     /// third-body element in it).
     struct FrictionBuffer {
         FrictionLanes lanes;
-        Index cand[4];
+        Index cand[kFrictionLanes];
         unsigned sticky = 0;
     };
     /// Row i's candidates [c0, c1) into buf (those clearly apart let go of their
-    /// springs and stay out), block(buf) each time it holds four.
+    /// springs and stay out), block(buf) each time it is full.
     template <class Block>
     void push_pairs(const ElementState& s, Index i, Index c0, Index c1,
                     const std::vector<unsigned char>& third, FrictionBuffer& buf, Block&& block);

@@ -151,6 +151,10 @@ const bool kContactForcesRegistered = (on_both_bodies("BM_ContactForces", contac
 // alone and the whole step (with the integrator), per touching pair.
 static void BM_PairFrictionUnbonded(benchmark::State& state) {
     omp_set_num_threads(static_cast<int>(state.range(0)));
+    // lanes: a block of pairs through the law eight at a time (AVX-512) or four
+    // (AVX2); where the processor has no AVX-512 both run four.
+    const bool wide_before = pair_friction_wide();
+    const bool wide = set_pair_friction_wide(state.range(2) == 8);
     const core::Body& b = bottom_zone();
     ElementState s = ElementState::at_rest(b.elements, 1.62e13);
     s.drop_orientations(); // as a scene without beams holds none
@@ -184,13 +188,15 @@ static void BM_PairFrictionUnbonded(benchmark::State& state) {
         benchmark::DoNotOptimize(s.f.data());
     }
     const double n = touching * static_cast<double>(state.iterations());
+    set_pair_friction_wide(wide_before);
     state.counters["threads"] = static_cast<double>(state.range(0));
     state.counters["touching"] = touching;
+    state.counters["lanes"] = wide ? 8 : 4;
     state.counters["pair_updates_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PairFrictionUnbonded)
-    ->ArgsProduct({{1, 2}, {0, 1, 2}})
-    ->ArgNames({"threads", "step"})
+    ->ArgsProduct({{1, 2}, {0, 1, 2}, {4, 8}})
+    ->ArgNames({"threads", "step", "lanes"})
     ->UseRealTime()
     ->ComputeStatistics("min", fastest);
 

@@ -159,6 +159,18 @@ ContactLaws with_pair_friction() {
     laws.pair_friction = PairFriction();
     return laws;
 }
+// The state after four evaluations of c's forces from s (the friction history grows).
+ElementState evaluated(WearContacts& c, const ElementState& s,
+                       const std::vector<unsigned char>& third) {
+    c.set_time_step(1e-9);
+    ElementState e = s;
+    for (int k = 0; k < 4; ++k) {
+        e.f.assign(e.f.size(), Vec3::Zero());
+        e.torque.assign(e.torque.size(), Vec3::Zero());
+        c.add_forces(e, third, nullptr);
+    }
+    return e;
+}
 } // namespace
 
 // Pair friction: forces, torques and every friction spring's stretch after a few
@@ -168,16 +180,7 @@ TEST(ThreadShares, PairFrictionDoesNotDependOnTheSplit) {
     const ElementState s = spinning(body);
     const std::vector<unsigned char> third = every_fifth(s);
     const ContactLaws laws = with_pair_friction();
-    const auto evaluate = [&](WearContacts& c) {
-        c.set_time_step(1e-9);
-        ElementState e = s;
-        for (int k = 0; k < 4; ++k) {
-            e.f.assign(e.f.size(), Vec3::Zero());
-            e.torque.assign(e.torque.size(), Vec3::Zero());
-            c.add_forces(e, third, nullptr);
-        }
-        return e;
-    };
+    const auto evaluate = [&](WearContacts& c) { return evaluated(c, s, third); };
     omp_set_num_threads(1);
     WearContacts one(body.elements.radius, laws);
     const ElementState s1 = evaluate(one);
@@ -200,6 +203,40 @@ TEST(ThreadShares, PairFrictionDoesNotDependOnTheSplit) {
             EXPECT_TRUE(a[k].i == b[k].i && a[k].j == b[k].j && a[k].stretch == b[k].stretch) << k;
     }
     omp_set_num_threads(1);
+}
+
+// Pair friction's blocks of eight (AVX-512) and of four (AVX2): the same forces,
+// torques and springs, bit for bit, on one thread and on two, with third-body
+// elements (sticky pairs take the general path) and without (every block goes from
+// the registers to the elements).
+TEST(PairFriction, BlocksOfEightMatchBlocksOfFourInTheKernel) {
+    const bool wide = pair_friction_wide();
+    if (!set_pair_friction_wide(true)) GTEST_SKIP() << "this processor has no AVX-512";
+    const core::Body body = small_body();
+    const ElementState s = spinning(body);
+    const ContactLaws laws = with_pair_friction();
+    for (const bool with_third : {true, false}) {
+        const std::vector<unsigned char> third =
+            with_third ? every_fifth(s) : std::vector<unsigned char>(s.f.size(), 0);
+        const auto evaluate = [&](bool eight, int threads) {
+            set_pair_friction_wide(eight);
+            omp_set_num_threads(threads);
+            WearContacts c(body.elements.radius, laws);
+            const ElementState e = evaluated(c, s, third);
+            return std::pair(e, c.shears());
+        };
+        const auto [four, four_shears] = evaluate(false, 1);
+        for (const int threads : {1, 2}) {
+            const auto [eight, eight_shears] = evaluate(true, threads);
+            EXPECT_EQ(eight.f, four.f) << with_third << " " << threads;
+            EXPECT_EQ(eight.torque, four.torque) << with_third << " " << threads;
+            ASSERT_EQ(eight_shears.size(), four_shears.size());
+            for (size_t k = 0; k < four_shears.size(); ++k)
+                EXPECT_TRUE(eight_shears[k].stretch == four_shears[k].stretch) << k;
+        }
+    }
+    omp_set_num_threads(1);
+    set_pair_friction_wide(wide);
 }
 
 // A scene without beams runs the integrator's kick and drift and its second kick

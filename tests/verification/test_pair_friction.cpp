@@ -153,13 +153,14 @@ TEST(PairFriction, ObliqueCollisionKeepsMomentumAndLosesEnergy) {
         e_end / e0, s.w[0].norm(), s.w[1].norm());
 }
 
-// The four-lane kernel (mechanics/pair_friction_kernel.hpp) computes, lane by lane,
-// the scalar lane's operations in its order: the same bits for every output and
-// every advanced stretch, on random pairs that stick, slip, touch or not, and in
-// blocks of one to four whose pairs belong to one or two lower elements (a block
-// may span rows). (Without AVX2 both are the scalar lane, and this checks the
-// block's bookkeeping.)
-TEST(PairFriction, FourAtATimeMatchesOneAtATimeBitForBit) {
+// The block kernels (mechanics/pair_friction_kernel.hpp: four lanes at a time with
+// AVX2, eight with AVX-512 where the processor has it) compute, lane by lane, the
+// scalar lane's operations in its order: the same bits for every output and every
+// advanced stretch, on random pairs that stick, slip, touch or not, and in blocks
+// of one to eight whose pairs belong to one or two lower elements (a block may span
+// rows). Each path the processor has is checked. (Without AVX2 both are the scalar
+// lane, and this checks the block's bookkeeping.)
+static void blocks_match_one_at_a_time() {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const auto vec = [&](double scale) -> Vec3 { return Vec3(u(rng), u(rng), u(rng)) * scale; };
@@ -175,7 +176,7 @@ TEST(PairFriction, FourAtATimeMatchesOneAtATimeBitForBit) {
         std::vector<FrictionPair> pair(kOthers);
         std::vector<Vec3> stretch(kOthers), stretch_ref;
         FrictionLanes lanes;
-        lanes.count = 1 + trial % 4;
+        lanes.count = 1 + trial % kFrictionLanes;
         for (int k = 0; k < lanes.count; ++k) {
             const int i = kLower[trial % 3 == 0 && u(rng) > 0 ? 1 : 0];
             const int j = 1 + static_cast<int>((u(rng) + 1) * 4.49);
@@ -225,4 +226,15 @@ TEST(PairFriction, FourAtATimeMatchesOneAtATimeBitForBit) {
     EXPECT_GT(slipped, 1000);
     EXPECT_GT(stuck, 1000);
     EXPECT_GT(apart, 1000);
+}
+
+TEST(PairFriction, BlocksMatchOneAtATimeBitForBit) {
+    const bool wide = pair_friction_wide();
+    set_pair_friction_wide(false);
+    blocks_match_one_at_a_time();
+    if (set_pair_friction_wide(true))
+        blocks_match_one_at_a_time();
+    else
+        std::printf("this processor has no AVX-512: the eight-lane path is not checked\n");
+    set_pair_friction_wide(wide);
 }
