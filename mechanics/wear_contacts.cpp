@@ -149,6 +149,31 @@ void WearContacts::find_candidates(const ElementState& s, const CohesiveBeams* b
         }
     cand_version_ = beams ? beams->broken_version() : 0;
     cand_beams_ = beams;
+    near_valid_ = false;
+    if (laws_.pair_friction) {
+        near_.assign(m, 0);
+        near_count_.assign(static_cast<size_t>(n), 0);
+    }
+}
+
+void WearContacts::find_near(const ElementState& s, Index a, Index b) {
+    const double margin = near_margin();
+    for (Index i = a; i < b; ++i) {
+        const auto row = static_cast<size_t>(i);
+        x_at_near_[row] = s.x[i];
+        Index count = 0;
+        const Index first = cand_upper_[row];
+        for (Index c = first; c < cand_offset_[row + 1]; ++c) {
+            const auto cc = static_cast<size_t>(c);
+            const Index j = cand_j_[cc];
+            const double reach = friction_pair_[cc].reach + margin;
+            if ((s.x[j] - s.x[i]).squaredNorm() <= reach * reach)
+                near_[static_cast<size_t>(first + count++)] = c;
+            else
+                shear_[static_cast<size_t>(cand_[cc])].setZero(); // apart: let go
+        }
+        near_count_[row] = count;
+    }
 }
 
 void WearContacts::maybe_rebuild(const ElementState& s, const CohesiveBeams* beams) {
@@ -320,6 +345,41 @@ template <class Block>
             block(buf);
             lanes.count = 0;
             buf.sticky = 0;
+        }
+    }
+}
+
+template <class Block>
+[[gnu::always_inline]] inline void WearContacts::push_near(const ElementState& s, Index i, Index b,
+                                                           const std::vector<unsigned char>& third,
+                                                           FrictionBuffer& buf, Block&& block) {
+    const PairFriction& law = *laws_.pair_friction;
+    const bool third_i = any_third_ && third[i];
+    const Index* const cand_j = cand_j_.data();
+    const Index* const entry = cand_.data();
+    const FrictionPair* const pairs = friction_pair_.data();
+    Vec3* const shear = shear_.data();
+    const unsigned char* const fixed = s.fixed.data();
+    const unsigned char* const third_of = third.data();
+    const auto row = static_cast<size_t>(i);
+    const Index* const near = near_.data() + cand_upper_[row];
+    FrictionLanes& lanes = buf.lanes;
+    for (Index k = 0; k < near_count_[row]; ++k) {
+        const Index c = near[k];
+        const Index j = cand_j[c];
+        if (j >= b) break; // the rest cross into later ranges (first_pass)
+        if (removed(fixed[j])) continue;
+        const bool third_body = third_i || (any_third_ && third_of[j]);
+        const int l = lanes.count++;
+        buf.cand[l] = c;
+        lanes.i[l] = i;
+        lanes.j[l] = j;
+        lanes.pair[l] = &pairs[c];
+        lanes.mu[l] = third_body ? law.mu_third : law.mu_grain;
+        lanes.stretch[l] = &shear[entry[c]];
+        if (lanes.count == kFrictionLanes) {
+            block(buf);
+            lanes.count = 0;
         }
     }
 }
@@ -519,8 +579,12 @@ void WearContacts::friction_rows(ElementState& s, Index a, Index b,
         while (cross < end && cand_j_[static_cast<size_t>(cross)] < b)
             ++cross;
         cross_[row] = cross;
-        if (!removed(s.fixed[i]) && cand_upper_[row] < cross)
-            push_pairs(s, i, cand_upper_[row], cross, third, buf, block);
+        if (!removed(s.fixed[i]) && cand_upper_[row] < cross) {
+            if (near_on_)
+                push_near(s, i, b, third, buf, block);
+            else
+                push_pairs(s, i, cand_upper_[row], cross, third, buf, block);
+        }
         if (buf.lanes.count)
             waiting.push_back(i);
         else
@@ -617,7 +681,13 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
         cross_.resize(static_cast<size_t>(n));
         any_third_ = std::any_of(third.begin(), third.end(), [](unsigned char t) { return t; });
     }
+    near_on_ = near_allowed_ && laws_.pair_friction && !(laws_.adhesion && any_third_);
+    if (near_on_)
+        x_at_near_.resize(static_cast<size_t>(n));
+    else
+        near_valid_ = false; // moves are measured only while the near pairs are in use
     worst_.assign(static_cast<size_t>(threads), 0.0);
+    worst_near_.assign(static_cast<size_t>(threads), 0.0);
     check_time_.assign(static_cast<size_t>(threads), 0.0);
     const auto cost = [&](Index i) { return row_cost(i); };
     // One parallel region: each thread checks how far its own elements moved since
@@ -635,6 +705,7 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
     bool middle_done = false;
     const auto pass = [&](bool check) {
         const bool run_middle = middle && !middle_done;
+        bool found_near = false;
 #pragma omp parallel num_threads(threads)
         {
             const int nt = omp_get_num_threads(), me = omp_get_thread_num();
@@ -651,10 +722,18 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
                 for (int t = me; t < threads; t += nt) {
                     const double start = omp_get_wtime();
                     const Index last = first(t + 1);
-                    double worst = 0.0;
-                    for (Index i = first(t); i < last; ++i)
-                        worst = std::max(worst, (s.x[i] - x_at_build_[i]).squaredNorm());
+                    double worst = 0.0, worst_near = 0.0;
+                    if (near_on_)
+                        for (Index i = first(t); i < last; ++i) {
+                            worst = std::max(worst, (s.x[i] - x_at_build_[i]).squaredNorm());
+                            worst_near =
+                                std::max(worst_near, (s.x[i] - x_at_near_[i]).squaredNorm());
+                        }
+                    else
+                        for (Index i = first(t); i < last; ++i)
+                            worst = std::max(worst, (s.x[i] - x_at_build_[i]).squaredNorm());
                     worst_[static_cast<size_t>(t)] = worst;
+                    worst_near_[static_cast<size_t>(t)] = worst_near;
                     check_time_[static_cast<size_t>(t)] += omp_get_wtime() - start;
                 }
             if (check || (run_middle && nt > 1)) {
@@ -666,8 +745,16 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
             if (check && past_half_skin(*std::max_element(worst_.begin(), worst_.end()))) {
                 if (me == 0) stale = true;
             } else {
+                // Every thread reads the same figures (after the barrier): all find
+                // their rows' near pairs again, or none.
+                const bool find =
+                    near_on_ &&
+                    (!near_valid_ ||
+                     past_half_margin(*std::max_element(worst_near_.begin(), worst_near_.end())));
+                if (me == 0 && find) found_near = true;
                 for (int t = me; t < threads; t += nt) {
                     const double start = omp_get_wtime();
+                    if (find) find_near(s, first(t), first(t + 1));
                     first_pass(s, first(t), first(t + 1), third, beams);
                     check_time_[static_cast<size_t>(t)] += omp_get_wtime() - start;
                 }
@@ -684,6 +771,9 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
             }
         }
         middle_done = true;
+        // Found in this pass (or still valid) unless the list turned out stale.
+        if (near_on_ && !(check && stale)) near_valid_ = true;
+        if (found_near) ++near_finds_;
     };
     pass(pairs_);
     before_done = true;

@@ -88,6 +88,11 @@ class WearContacts final : public core::StateOwner {
     /// positions): leaves the list, and so the run, untouched.
     double stored_energy(const ElementState& s, const CohesiveBeams* beams) const;
     long rebuilds() const { return rebuilds_; }
+    /// Pair friction's near pairs (below), on by default: off, every candidate goes
+    /// through the distance filter each call (the same bits; for tests and
+    /// benchmarks). How often the near pairs were found.
+    void set_near_pairs(bool on) { near_allowed_ = on; }
+    long near_finds() const { return near_finds_; }
     /// Splits the next calls' elements over shares.size() threads in these shares
     /// (they then adapt to the threads' speeds), for the test that the split does
     /// not change a bit of the forces.
@@ -203,6 +208,31 @@ class WearContacts final : public core::StateOwner {
     void add_block(ElementState& s, const FrictionRow& row, const FrictionBuffer& buf);
     /// The second pass's rows [a, b) with pair friction.
     void friction_rows(ElementState& s, Index a, Index b, const std::vector<unsigned char>& third);
+    /// Pair friction's near pairs (a list within the list): per row i, the upper
+    /// candidates that were within near_margin() of touching when last found, in row
+    /// order, at near_[cand_upper_[i]] .. + near_count_[i]. A pair left out cannot
+    /// touch before some element has moved half the margin since (x_at_near_), so
+    /// the law skips it without a look; its spring was let go when it was left out,
+    /// as the law would have. Used when no pair can be sticky (no adhesion with a
+    /// third body in the call), found again after that move and with the candidates.
+    std::vector<Index> near_, near_count_;
+    std::vector<Vec3> x_at_near_;
+    std::vector<double> worst_near_; ///< per share: largest squared move since found
+    bool near_valid_ = false;
+    bool near_on_ = false; ///< this call takes the near pairs
+    bool near_allowed_ = true;
+    long near_finds_ = 0;
+    double near_margin() const { return 0.25 * skin_; }
+    bool past_half_margin(double moved_squared) const {
+        return 4.0 * moved_squared > near_margin() * near_margin();
+    }
+    /// Rows [a, b)'s near pairs found from the positions in s, and a, b's positions
+    /// kept to measure the move against.
+    void find_near(const ElementState& s, Index a, Index b);
+    /// Row i's near pairs with upper element below b into buf (as push_pairs).
+    template <class Block>
+    void push_near(const ElementState& s, Index i, Index b, const std::vector<unsigned char>& third,
+                   FrictionBuffer& buf, Block&& block);
     /// Per row, its first candidate in a later range (friction_rows).
     std::vector<Index> cross_;
     bool any_third_ = true; ///< a third-body element in this call (pair friction)

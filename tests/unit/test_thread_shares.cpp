@@ -239,6 +239,56 @@ TEST(PairFriction, BlocksOfEightMatchBlocksOfFourInTheKernel) {
     set_pair_friction_wide(wide);
 }
 
+// Pair friction's near pairs (the list within the list) change no bit: a body whose
+// elements drift apart and together over 60 evaluations, so the near pairs are found
+// again many times and the list rebuilt, gives the same forces, torques and springs
+// at every evaluation with them as with every candidate through the filter, on one
+// thread and on two.
+TEST(PairFriction, NearPairsChangeNoBit) {
+    const core::Body body = small_body();
+    const ElementState s0 = spinning(body);
+    const ContactLaws laws = with_pair_friction();
+    const std::vector<unsigned char> third(s0.f.size(), 0);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<Vec3> drift(s0.x.size());
+    for (Vec3& d : drift)
+        d = 3e-8 * Vec3(u(rng), u(rng), u(rng)); // 1 % of a radius per evaluation
+    for (const int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        WearContacts near(body.elements.radius, laws), all(body.elements.radius, laws);
+        all.set_near_pairs(false);
+        near.set_time_step(1e-9);
+        all.set_time_step(1e-9);
+        ElementState a = s0, b = s0;
+        for (int k = 0; k < 60; ++k) {
+            const double sign = k % 40 < 20 ? 1.0 : -1.0;
+            for (size_t i = 0; i < drift.size(); ++i) {
+                a.x[i] += sign * drift[i];
+                b.x[i] = a.x[i];
+            }
+            for (ElementState* e : {&a, &b}) {
+                e->f.assign(e->f.size(), Vec3::Zero());
+                e->torque.assign(e->torque.size(), Vec3::Zero());
+            }
+            near.add_forces(a, third, nullptr);
+            all.add_forces(b, third, nullptr);
+            ASSERT_EQ(a.f, b.f) << "evaluation " << k << ", " << threads << " threads";
+            ASSERT_EQ(a.torque, b.torque) << "evaluation " << k;
+        }
+        const auto sa = near.shears(), sb = all.shears();
+        ASSERT_EQ(sa.size(), sb.size());
+        for (size_t k = 0; k < sa.size(); ++k)
+            EXPECT_TRUE(sa[k].stretch == sb[k].stretch) << k;
+        EXPECT_GT(near.near_finds(), 8);
+        EXPECT_GT(near.rebuilds(), 1);
+        EXPECT_EQ(all.near_finds(), 0);
+        std::printf("%d thread(s): near pairs found %ld times, list built %ld times\n", threads,
+                    near.near_finds(), near.rebuilds());
+    }
+    omp_set_num_threads(1);
+}
+
 // A scene without beams runs the integrator's kick and drift and its second kick
 // inside the contact kernel's parallel region (WearContacts::RangeWork): the same
 // positions, velocities, angular velocities, forces and springs, bit for bit, as
