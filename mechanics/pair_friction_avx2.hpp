@@ -47,10 +47,10 @@ friction_block_regs(const FrictionRow& r, const FrictionLanes& l, int base, cons
     double mu_k[4];
     for (int k = 0; k < 4; ++k) {
         const int from = base + (k < count ? k : 0);
-        i[k] = l.i[from];
-        j[k] = l.j[from];
-        q[k] = l.pair[from];
-        s[k] = l.stretch[from];
+        i[k] = l.lane[from].i;
+        j[k] = l.lane[from].j;
+        q[k] = l.lane[from].pair;
+        s[k] = l.lane[from].stretch;
         mu_k[k] = l.mu[from];
     }
     const auto column = [](const Vec3* a, const Index* e) {
@@ -159,7 +159,7 @@ namespace avx2 {
                                             Vec3* torque) {
     for (int k = 0; k < n; ++k) {
         if (!(touching & (1u << k))) continue;
-        const Index i = l.i[base + k], j = l.j[base + k];
+        const Index i = l.lane[base + k].i, j = l.lane[base + k].j;
         double* fi = f[i].data();
         double* ti = torque[i].data();
         double* fj = f[j].data();

@@ -123,12 +123,13 @@ friction_block8_regs(const FrictionRow& r, const FrictionLanes& l, const Vec3* x
     __m256d pc[8];
     for (int k = 0; k < 8; ++k) {
         const int from = k < l.count ? k : 0;
-        const Index i = l.i[from], j = l.j[from];
+        const FrictionLane& p = l.lane[from];
+        const Index i = p.i, j = p.j;
         xi_p[k] = x[i].data(), vi_p[k] = v[i].data(), wi_p[k] = w[i].data();
         xj_p[k] = x[j].data(), vj_p[k] = v[j].data(), wj_p[k] = w[j].data();
-        s_p[k] = l.stretch[from]->data();
+        s_p[k] = p.stretch->data();
         ri_k[k] = radius[i], rj_k[k] = radius[j], mu_k[k] = l.mu[from];
-        pc[k] = _mm256_loadu_pd(&l.pair[from]->reach);
+        pc[k] = _mm256_loadu_pd(&p.pair->reach);
     }
     const V3 xi = columns(xi_p), vi = columns(vi_p), wi = columns(wi_p);
     const V3 xj = columns(xj_p), vj = columns(vj_p), wj = columns(wj_p);
@@ -186,7 +187,7 @@ friction_block8_regs(const FrictionRow& r, const FrictionLanes& l, const Vec3* x
     __m256d back[8];
     rows(sv, back);
     for (int k = 0; k < l.count; ++k)
-        _mm256_mask_storeu_pd(l.stretch[k]->data(), 7, back[k]);
+        _mm256_mask_storeu_pd(l.lane[k].stretch->data(), 7, back[k]);
     const V3 m = cross(n, f);
     return {{sub(mul(fn, n.x), f.x), sub(mul(fn, n.y), f.y), sub(mul(fn, n.z), f.z)},
             {mul(a, m.x), mul(a, m.y), mul(a, m.z)},

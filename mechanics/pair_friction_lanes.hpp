@@ -43,17 +43,22 @@ struct FrictionRow {
 /// The most pairs a block holds.
 inline constexpr int kFrictionLanes = 8;
 
-/// One block's inputs, lane k for k < count: the pair's lower element i[k] and
-/// upper one j[k], its constants pair[k], the friction coefficient mu[k] and its
-/// spring stretch[k] (advanced in place). A block may hold pairs of several rows. Lanes from count
-/// on are never read (left unset: clearing them cost 2 % of the contact step).
+/// One pair on its way to the law: its lower element i and upper one j, its
+/// candidate in the contact kernel, its constants and its spring's stretch (advanced
+/// in place). 32 bytes: the near pairs keep it whole, and a block copies it in one.
+struct FrictionLane {
+    Index i, j, cand;
+    const FrictionPair* pair;
+    Vec3* stretch;
+};
+
+/// One block's inputs, lane k for k < count: the pair lane[k] and its friction
+/// coefficient mu[k]. A block may hold pairs of several rows. Lanes from count on
+/// are never read (left unset: clearing them cost 2 % of the contact step).
 struct FrictionLanes {
     int count = 0;
-    Index i[kFrictionLanes];
-    Index j[kFrictionLanes];
-    const FrictionPair* pair[kFrictionLanes];
+    FrictionLane lane[kFrictionLanes];
     double mu[kFrictionLanes];
-    Vec3* stretch[kFrictionLanes];
 };
 
 /// Per lane (structure of arrays): the term on the lower element, fn n - F_t (it
@@ -134,9 +139,10 @@ inline void friction_block_scalar(const FrictionRow& r, const FrictionLanes& l, 
                                   FrictionOut& out) {
     out.touching = 0;
     for (int k = 0; k < l.count; ++k) {
-        const Index i = l.i[k], j = l.j[k];
-        friction_lane(r, {x[i], v[i], w[i], radius[i]}, {x[j], v[j], w[j], radius[j]}, *l.pair[k],
-                      l.mu[k], *l.stretch[k], out, k);
+        const FrictionLane& p = l.lane[k];
+        const Index i = p.i, j = p.j;
+        friction_lane(r, {x[i], v[i], w[i], radius[i]}, {x[j], v[j], w[j], radius[j]}, *p.pair,
+                      l.mu[k], *p.stretch, out, k);
     }
 }
 

@@ -151,7 +151,7 @@ void WearContacts::find_candidates(const ElementState& s, const CohesiveBeams* b
     cand_beams_ = beams;
     near_valid_ = false;
     if (laws_.pair_friction) {
-        near_.assign(m, 0);
+        near_.assign(m, FrictionLane{});
         near_count_.assign(static_cast<size_t>(n), 0);
     }
 }
@@ -167,10 +167,12 @@ void WearContacts::find_near(const ElementState& s, Index a, Index b) {
             const auto cc = static_cast<size_t>(c);
             const Index j = cand_j_[cc];
             const double reach = friction_pair_[cc].reach + margin;
+            Vec3& stretch = shear_[static_cast<size_t>(cand_[cc])];
             if ((s.x[j] - s.x[i]).squaredNorm() <= reach * reach)
-                near_[static_cast<size_t>(first + count++)] = c;
+                near_[static_cast<size_t>(first + count++)] = {i, j, c, &friction_pair_[cc],
+                                                               &stretch};
             else
-                shear_[static_cast<size_t>(cand_[cc])].setZero(); // apart: let go
+                stretch.setZero(); // apart: let go
         }
         near_count_[row] = count;
     }
@@ -334,13 +336,9 @@ template <class Block>
             }
         }
         const int k = lanes.count++;
-        buf.cand[k] = c;
-        lanes.i[k] = i;
-        lanes.j[k] = j;
-        lanes.pair[k] = &q;
+        lanes.lane[k] = {i, j, c, &q, &stretch};
         lanes.mu[k] = third_body ? law.mu_third : law.mu_grain;
         if (sticky) buf.sticky |= 1u << k;
-        lanes.stretch[k] = &stretch;
         if (lanes.count == kFrictionLanes) {
             block(buf);
             lanes.count = 0;
@@ -355,28 +353,18 @@ template <class Block>
                                                            FrictionBuffer& buf, Block&& block) {
     const PairFriction& law = *laws_.pair_friction;
     const bool third_i = any_third_ && third[i];
-    const Index* const cand_j = cand_j_.data();
-    const Index* const entry = cand_.data();
-    const FrictionPair* const pairs = friction_pair_.data();
-    Vec3* const shear = shear_.data();
     const unsigned char* const fixed = s.fixed.data();
     const unsigned char* const third_of = third.data();
     const auto row = static_cast<size_t>(i);
-    const Index* const near = near_.data() + cand_upper_[row];
+    const FrictionLane* const near = near_.data() + cand_upper_[row];
     FrictionLanes& lanes = buf.lanes;
     for (Index k = 0; k < near_count_[row]; ++k) {
-        const Index c = near[k];
-        const Index j = cand_j[c];
-        if (j >= b) break; // the rest cross into later ranges (first_pass)
-        if (removed(fixed[j])) continue;
-        const bool third_body = third_i || (any_third_ && third_of[j]);
+        const FrictionLane& p = near[k];
+        if (p.j >= b) break; // the rest cross into later ranges (first_pass)
+        if (removed(fixed[p.j])) continue;
         const int l = lanes.count++;
-        buf.cand[l] = c;
-        lanes.i[l] = i;
-        lanes.j[l] = j;
-        lanes.pair[l] = &pairs[c];
-        lanes.mu[l] = third_body ? law.mu_third : law.mu_grain;
-        lanes.stretch[l] = &shear[entry[c]];
+        lanes.lane[l] = p;
+        lanes.mu[l] = third_i || (any_third_ && third_of[p.j]) ? law.mu_third : law.mu_grain;
         if (lanes.count == kFrictionLanes) {
             block(buf);
             lanes.count = 0;
@@ -398,8 +386,9 @@ WearContacts::friction_emit(const ElementState& s, const FrictionRow& row,
     PairTerms t;
     friction_block(row, lanes, s.x.data(), s.v.data(), s.w.data(), radius_.data(), out);
     for (int k = 0; k < lanes.count; ++k) {
-        const auto e = static_cast<size_t>(buf.cand[k]);
-        const Index i = lanes.i[k], j = lanes.j[k];
+        const FrictionLane& p = lanes.lane[k];
+        const auto e = static_cast<size_t>(p.cand);
+        const Index i = p.i, j = p.j;
         unsigned char terms = 0;
         if (out.touching & (1u << k)) {
             t.normal = Vec3(out.normal[0][k], out.normal[1][k], out.normal[2][k]);
@@ -416,7 +405,7 @@ WearContacts::friction_emit(const ElementState& s, const FrictionRow& row,
                 terms |= kAdhesion;
             }
         }
-        emit(i, buf.cand[k], terms, t);
+        emit(i, p.cand, terms, t);
     }
 }
 

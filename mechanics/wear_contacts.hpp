@@ -186,12 +186,10 @@ class WearContacts final : public core::StateOwner {
     std::vector<PairConstants> pair_;
     /// With pair friction, per lower candidate the law's constants (friction_block).
     std::vector<FrictionPair> friction_pair_;
-    /// Up to eight pairs on their way to the law: the lanes, each lane's candidate,
-    /// and bit k of sticky set when lane k's pair can pull (adhesion with a
-    /// third-body element in it).
+    /// Up to eight pairs on their way to the law: the lanes, and bit k of sticky set when lane k's
+    /// pair can pull (adhesion with a third-body element in it).
     struct FrictionBuffer {
         FrictionLanes lanes;
-        Index cand[kFrictionLanes];
         unsigned sticky = 0;
     };
     /// Row i's candidates [c0, c1) into buf (those clearly apart let go of their
@@ -210,12 +208,13 @@ class WearContacts final : public core::StateOwner {
     void friction_rows(ElementState& s, Index a, Index b, const std::vector<unsigned char>& third);
     /// Pair friction's near pairs (a list within the list): per row i, the upper
     /// candidates that were within near_margin() of touching when last found, in row
-    /// order, at near_[cand_upper_[i]] .. + near_count_[i]. A pair left out cannot
-    /// touch before some element has moved half the margin since (x_at_near_), so
-    /// the law skips it without a look; its spring was let go when it was left out,
-    /// as the law would have. Used when no pair can be sticky (no adhesion with a
-    /// third body in the call), found again after that move and with the candidates.
-    std::vector<Index> near_, near_count_;
+    /// order, at near_[cand_upper_[i]] .. + near_count_[i], each as the law's lane. A pair left out
+    /// cannot touch before some element has moved half the margin since (x_at_near_), so the law
+    /// skips it without a look; its spring was let go when it was left out, as the law would have.
+    /// Used when no pair can be sticky (no adhesion with a third body in the call), found again
+    /// after that move and with the candidates.
+    std::vector<FrictionLane> near_;
+    std::vector<Index> near_count_;
     std::vector<Vec3> x_at_near_;
     std::vector<double> worst_near_; ///< per share: largest squared move since found
     bool near_valid_ = false;

@@ -187,19 +187,17 @@ static void blocks_match_one_at_a_time() {
             pair[k] = {radius[i] + radius[j] - 1e-9 * (1 + u(rng)), 1.0 / (radius[i] + radius[j]),
                        1e-6 * (1 + u(rng)), 5e-7 * (1 + u(rng))};
             stretch[k] = vec(1e-8);
-            lanes.i[k] = i;
-            lanes.j[k] = j;
-            lanes.pair[k] = &pair[k];
+            lanes.lane[k] = {i, j, k, &pair[k], nullptr};
             lanes.mu[k] = 0.5 * (1 + u(rng));
         }
         stretch_ref = stretch;
         for (int k = 0; k < lanes.count; ++k)
-            lanes.stretch[k] = &stretch[k];
+            lanes.lane[k].stretch = &stretch[k];
         FrictionOut fast, ref;
         friction_block(row, lanes, x.data(), v.data(), w.data(), radius.data(), fast);
         ref.touching = 0;
         for (int k = 0; k < lanes.count; ++k) {
-            const Index i = lanes.i[k], j = lanes.j[k];
+            const Index i = lanes.lane[k].i, j = lanes.lane[k].j;
             const Vec3 before = stretch_ref[k];
             friction_lane(row, {x[i], v[i], w[i], radius[i]}, {x[j], v[j], w[j], radius[j]},
                           pair[k], lanes.mu[k], stretch_ref[k], ref, k);
