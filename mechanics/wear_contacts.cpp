@@ -158,6 +158,8 @@ void WearContacts::find_candidates(const ElementState& s, const CohesiveBeams* b
 
 void WearContacts::find_near(const ElementState& s, Index a, Index b) {
     const double margin = near_margin();
+    // A pair that may be sticky pulls from its adhesion range on.
+    const double pull = laws_.adhesion ? laws_.adhesion->range : 0.0;
     for (Index i = a; i < b; ++i) {
         const auto row = static_cast<size_t>(i);
         x_at_near_[row] = s.x[i];
@@ -166,9 +168,12 @@ void WearContacts::find_near(const ElementState& s, Index a, Index b) {
         for (Index c = first; c < cand_offset_[row + 1]; ++c) {
             const auto cc = static_cast<size_t>(c);
             const Index j = cand_j_[cc];
-            const double reach = friction_pair_[cc].reach + margin;
+            const double reach = friction_pair_[cc].reach + pull * pair_[cc].r_eff + margin;
             Vec3& stretch = shear_[static_cast<size_t>(cand_[cc])];
-            if ((s.x[j] - s.x[i]).squaredNorm() <= reach * reach)
+            // A pair with a removed element stays in, its spring untouched, as the
+            // kernel leaves it.
+            if (removed(s.fixed[i]) || removed(s.fixed[j]) ||
+                (s.x[j] - s.x[i]).squaredNorm() <= reach * reach)
                 near_[static_cast<size_t>(first + count++)] = {i, j, c, &friction_pair_[cc],
                                                                &stretch};
             else
@@ -352,6 +357,7 @@ template <class Block>
                                                            const std::vector<unsigned char>& third,
                                                            FrictionBuffer& buf, Block&& block) {
     const PairFriction& law = *laws_.pair_friction;
+    const bool adhesion = laws_.adhesion.has_value();
     const bool third_i = any_third_ && third[i];
     const unsigned char* const fixed = s.fixed.data();
     const unsigned char* const third_of = third.data();
@@ -362,12 +368,15 @@ template <class Block>
         const FrictionLane& p = near[k];
         if (p.j >= b) break; // the rest cross into later ranges (first_pass)
         if (removed(fixed[p.j])) continue;
+        const bool third_body = third_i || (any_third_ && third_of[p.j]);
         const int l = lanes.count++;
         lanes.lane[l] = p;
-        lanes.mu[l] = third_i || (any_third_ && third_of[p.j]) ? law.mu_third : law.mu_grain;
+        lanes.mu[l] = third_body ? law.mu_third : law.mu_grain;
+        if (adhesion && third_body) buf.sticky |= 1u << l;
         if (lanes.count == kFrictionLanes) {
             block(buf);
             lanes.count = 0;
+            buf.sticky = 0;
         }
     }
 }
@@ -670,7 +679,7 @@ void WearContacts::add_forces(ElementState& s, const std::vector<unsigned char>&
         cross_.resize(static_cast<size_t>(n));
         any_third_ = std::any_of(third.begin(), third.end(), [](unsigned char t) { return t; });
     }
-    near_on_ = near_allowed_ && laws_.pair_friction && !(laws_.adhesion && any_third_);
+    near_on_ = near_allowed_ && laws_.pair_friction.has_value();
     if (near_on_)
         x_at_near_.resize(static_cast<size_t>(n));
     else

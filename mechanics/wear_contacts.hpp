@@ -207,12 +207,12 @@ class WearContacts final : public core::StateOwner {
     /// The second pass's rows [a, b) with pair friction.
     void friction_rows(ElementState& s, Index a, Index b, const std::vector<unsigned char>& third);
     /// Pair friction's near pairs (a list within the list): per row i, the upper
-    /// candidates that were within near_margin() of touching when last found, in row
-    /// order, at near_[cand_upper_[i]] .. + near_count_[i], each as the law's lane. A pair left out
-    /// cannot touch before some element has moved half the margin since (x_at_near_), so the law
-    /// skips it without a look; its spring was let go when it was left out, as the law would have.
-    /// Used when no pair can be sticky (no adhesion with a third body in the call), found again
-    /// after that move and with the candidates.
+    /// candidates that were within near_margin() of touching (of their adhesion range,
+    /// with adhesion) when last found, in row order, at near_[cand_upper_[i]] .. +
+    /// near_count_[i], each as the law's lane. A pair left out cannot touch (or
+    /// pull) before some element has moved half the margin since (x_at_near_), so
+    /// the law skips it without a look; its spring was let go when it was left out,
+    /// as the law would have. Found again after that move and with the candidates.
     std::vector<FrictionLane> near_;
     std::vector<Index> near_count_;
     std::vector<Vec3> x_at_near_;

@@ -241,14 +241,19 @@ TEST(PairFriction, BlocksOfEightMatchBlocksOfFourInTheKernel) {
 
 // Pair friction's near pairs (the list within the list) change no bit: a body whose
 // elements drift apart and together over 60 evaluations, so the near pairs are found
-// again many times and the list rebuilt, gives the same forces, torques and springs
+// again many times and the list rebuilt, and some of whose elements are removed
+// halfway, gives the same forces, torques and springs
 // at every evaluation with them as with every candidate through the filter, on one
 // thread and on two.
-TEST(PairFriction, NearPairsChangeNoBit) {
+static void near_pairs_change_no_bit(bool with_third) {
     const core::Body body = small_body();
     const ElementState s0 = spinning(body);
-    const ContactLaws laws = with_pair_friction();
-    const std::vector<unsigned char> third(s0.f.size(), 0);
+    ContactLaws laws = with_pair_friction();
+    // A pull range past the near pairs' margin (0.1 R against 0.075 R), so a pair left
+    // out by its distance alone would be missed.
+    if (with_third) laws.adhesion->range = 0.2;
+    const std::vector<unsigned char> third =
+        with_third ? every_fifth(s0) : std::vector<unsigned char>(s0.f.size(), 0);
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     std::vector<Vec3> drift(s0.x.size());
@@ -270,6 +275,10 @@ TEST(PairFriction, NearPairsChangeNoBit) {
             for (ElementState* e : {&a, &b}) {
                 e->f.assign(e->f.size(), Vec3::Zero());
                 e->torque.assign(e->torque.size(), Vec3::Zero());
+                // Some elements leave the scene (their pairs' springs stay as they were).
+                if (k == 25)
+                    for (size_t i = 0; i < e->fixed.size(); i += 13)
+                        e->fixed[i] |= Removed;
             }
             near.add_forces(a, third, nullptr);
             all.add_forces(b, third, nullptr);
@@ -283,10 +292,19 @@ TEST(PairFriction, NearPairsChangeNoBit) {
         EXPECT_GT(near.near_finds(), 8);
         EXPECT_GT(near.rebuilds(), 1);
         EXPECT_EQ(all.near_finds(), 0);
-        std::printf("%d thread(s): near pairs found %ld times, list built %ld times\n", threads,
+        std::printf("%s, %d thread(s): near pairs found %ld times, list built %ld times\n",
+                    with_third ? "third body and adhesion" : "grain only", threads,
                     near.near_finds(), near.rebuilds());
     }
     omp_set_num_threads(1);
+}
+TEST(PairFriction, NearPairsChangeNoBit) {
+    near_pairs_change_no_bit(false);
+}
+// With every fifth element third body and adhesion: sticky pairs pull from their
+// range, and their blocks take the general path.
+TEST(PairFriction, NearPairsChangeNoBitWithStickyPairs) {
+    near_pairs_change_no_bit(true);
 }
 
 // A scene without beams runs the integrator's kick and drift and its second kick
