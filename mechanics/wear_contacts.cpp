@@ -354,6 +354,7 @@ template <class Block>
 
 template <class Block>
 [[gnu::always_inline]] inline void WearContacts::push_near(const ElementState& s, Index i, Index b,
+                                                           bool crossing,
                                                            const std::vector<unsigned char>& third,
                                                            FrictionBuffer& buf, Block&& block) {
     const PairFriction& law = *laws_.pair_friction;
@@ -366,7 +367,9 @@ template <class Block>
     FrictionLanes& lanes = buf.lanes;
     for (Index k = 0; k < near_count_[row]; ++k) {
         const FrictionLane& p = near[k];
-        if (p.j >= b) break; // the rest cross into later ranges (first_pass)
+        // Rows are sorted: from the first pair into later ranges on, all cross.
+        if (!crossing && p.j >= b) break;
+        if (crossing && p.j < b) continue;
         if (removed(fixed[p.j])) continue;
         const bool third_body = third_i || (any_third_ && third_of[p.j]);
         const int l = lanes.count++;
@@ -525,8 +528,12 @@ void WearContacts::first_pass(const ElementState& s, Index a, Index b,
             term_[static_cast<size_t>(c)] = 0;
         if (gone) continue;
         if (law) {
-            if (cross < cand_offset_[row + 1])
-                push_pairs(s, i, cross, cand_offset_[row + 1], third, buf, block);
+            if (cross < cand_offset_[row + 1]) {
+                if (near_on_)
+                    push_near(s, i, b, true, third, buf, block);
+                else
+                    push_pairs(s, i, cross, cand_offset_[row + 1], third, buf, block);
+            }
             continue;
         }
         for (Index c = cross; c < cand_offset_[row + 1]; ++c) {
@@ -579,7 +586,7 @@ void WearContacts::friction_rows(ElementState& s, Index a, Index b,
         cross_[row] = cross;
         if (!removed(s.fixed[i]) && cand_upper_[row] < cross) {
             if (near_on_)
-                push_near(s, i, b, third, buf, block);
+                push_near(s, i, b, false, third, buf, block);
             else
                 push_pairs(s, i, cand_upper_[row], cross, third, buf, block);
         }

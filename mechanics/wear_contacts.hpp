@@ -228,10 +228,11 @@ class WearContacts final : public core::StateOwner {
     /// Rows [a, b)'s near pairs found from the positions in s, and a, b's positions
     /// kept to measure the move against.
     void find_near(const ElementState& s, Index a, Index b);
-    /// Row i's near pairs with upper element below b into buf (as push_pairs).
+    /// Row i's near pairs with upper element below b (crossing: from b on) into buf
+    /// (as push_pairs).
     template <class Block>
-    void push_near(const ElementState& s, Index i, Index b, const std::vector<unsigned char>& third,
-                   FrictionBuffer& buf, Block&& block);
+    void push_near(const ElementState& s, Index i, Index b, bool crossing,
+                   const std::vector<unsigned char>& third, FrictionBuffer& buf, Block&& block);
     /// Per row, its first candidate in a later range (friction_rows).
     std::vector<Index> cross_;
     bool any_third_ = true; ///< a third-body element in this call (pair friction)
