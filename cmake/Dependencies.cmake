@@ -12,8 +12,9 @@ abrade_require(Eigen3 libeigen3-dev)
 find_package(SUNDIALS 6.4 QUIET CONFIG)
 if(NOT SUNDIALS_FOUND)
   # Debian's libsundials-dev ships no CMake config: find the libraries by hand.
-  find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h)
-  find_library(SUNDIALS_CVODE_LIB sundials_cvode)
+  # CVODES (CVODE with quadratures: the heat's books integrated alongside).
+  find_path(SUNDIALS_INCLUDE_DIR cvodes/cvodes.h)
+  find_library(SUNDIALS_CVODE_LIB sundials_cvodes)
   find_library(SUNDIALS_NVECSERIAL_LIB sundials_nvecserial)
   find_library(SUNDIALS_KLU_LIB sundials_sunlinsolklu)
   find_library(SUNDIALS_SPARSE_LIB sundials_sunmatrixsparse)
@@ -34,7 +35,7 @@ if(NOT SUNDIALS_FOUND)
 else()
   add_library(abrade_sundials INTERFACE)
   # KLU (SuiteSparse, through libsundials-dev's dependencies) for thermal.linear_solver = "klu".
-  target_link_libraries(abrade_sundials INTERFACE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  target_link_libraries(abrade_sundials INTERFACE SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared
                         SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixsparse_shared)
 endif()
 abrade_require(SUNDIALS libsundials-dev)

@@ -187,13 +187,21 @@ void HeatStage::hold(const std::vector<Index>& set, double kelvin) {
     held_.emplace_back(set, kelvin);
 }
 
-void HeatStage::start(std::span<const unsigned char> broken) {
-    if (!broken.empty()) network_->set_broken(broken);
+std::vector<double> HeatStage::start_temperatures() const {
     std::vector<double> t0(static_cast<size_t>(network_->size()), initial_);
     for (const auto& [set, kelvin] : held_)
         for (const Index i : set)
             t0[i] = kelvin;
-    make_solver(std::move(t0), 0.0);
+    return t0;
+}
+
+double HeatStage::stored_at_start() const {
+    return network_->enthalpy(start_temperatures().data(), initial_);
+}
+
+void HeatStage::start(std::span<const unsigned char> broken) {
+    if (!broken.empty()) network_->set_broken(broken);
+    make_solver(start_temperatures(), 0.0);
 }
 
 void HeatStage::make_solver(std::vector<double> start, double t0) {
@@ -204,12 +212,8 @@ void HeatStage::make_solver(std::vector<double> start, double t0) {
 }
 
 void HeatStage::advance(double t) {
-    const double t_prev = solver_->time();
-    const double* temp = solver_->temperatures().data();
-    const double p0 = network_->boundary_power(temp);
+    // The heat's books are integrated by the solver with the temperatures.
     solver_->advance(t);
-    const double p1 = network_->boundary_power(temp);
-    energy_in_ += 0.5 * (p0 + p1) * (t - t_prev);
 }
 
 void HeatStage::set_contact_forces(const std::vector<double>& fn) {
@@ -287,7 +291,7 @@ void HeatStage::add_row(std::vector<double>& row, const core::Body& body,
     row.push_back(now);
     row.push_back(isotherm_height(body, temp, 200.0 + kZeroCelsius, broken));
     if (balance)
-        row.insert(row.end(), {energy_in_, network_->enthalpy(temp.data(), initial_),
+        row.insert(row.end(), {energy_in(), network_->enthalpy(temp.data(), initial_),
                                static_cast<double>(solver_->stats().steps)});
 }
 
@@ -301,19 +305,20 @@ void HeatStage::add_measures(nlohmann::json& m, const core::Body& body,
     m[solver_name()] = to_json(solver_->stats());
     // Energy balance of the heat: what came in against what is stored.
     const double stored = network_->enthalpy(temp.data(), initial_);
-    m["energy_in_J"] = energy_in_;
+    const double in = energy_in();
+    m["energy_in_J"] = in;
     m["enthalpy_J"] = stored;
+    // What the sources brought in, less what held elements (thermal.fixed_sets,
+    // temperature conditions) took, against what the others store since the start.
+    double change = stored;
     if (network_->any_fixed()) {
-        // Elements held at a temperature (thermal.fixed_sets, temperature conditions)
-        // take or give heat the sources do not book (their exchange at the coupling
-        // boundaries alone misses the interval's transient by orders of magnitude):
-        // no balance is claimed.
-        m["thermal_energy_balance_error"] = nullptr;
-        m["thermal_energy_balance_note"] = "not booked: elements held at a temperature";
-    } else {
-        m["thermal_energy_balance_error"] =
-            energy_in_ != 0.0 ? std::abs(stored - energy_in_) / std::abs(energy_in_) : 0.0;
+        m["held_heat_J"] = held_in();
+        change = stored - stored_at_start() + held_in();
     }
+    // Relative to the larger of the two flows (a run heated by its held sets alone
+    // brings nothing in through sources).
+    const double scale = std::max(std::abs(in), network_->any_fixed() ? std::abs(held_in()) : 0.0);
+    m["thermal_energy_balance_error"] = scale != 0.0 ? std::abs(change - in) / scale : 0.0;
     if (contact_conduction) m["conducting_contacts_max"] = conducting_max_;
     if (!heated_.empty()) {
         m["heated_elements"] = heated_.size();
@@ -348,7 +353,8 @@ void HeatStage::save(core::StateWriter& out) const {
             out.real("friction_heat_to_workpiece", s->to_workpiece);
     }
     out.real("time", solver_->time());
-    out.real("energy_in", energy_in_);
+    out.real("energy_in", energy_in());
+    if (network_->any_fixed()) out.real("held_heat", held_in());
     out.real("peak", peak_);
     if (!past_tables_.empty()) {
         out.reals("peaks_grain_third", {peak_grain_, peak_third_});
@@ -383,7 +389,8 @@ void HeatStage::restore(const core::StateReader& in) {
     const std::vector<double> st = in.reals("solver_stats");
     auto n = [&](size_t i) { return i < st.size() ? static_cast<long>(st[i]) : 0L; };
     solver_->add_prior_stats({n(0), n(1), n(2), n(3), n(4), n(5), n(6)});
-    energy_in_ = in.real("energy_in");
+    solver_->add_prior_books(
+        {in.real("energy_in"), network_->any_fixed() ? in.real("held_heat") : 0.0});
     peak_ = in.real("peak");
     if (!past_tables_.empty()) {
         const auto p = in.reals("peaks_grain_third");

@@ -113,7 +113,15 @@ class HeatStage final : public core::StateOwner {
     std::vector<Index> heated_; ///< elements receiving the imposed flux
     std::vector<std::pair<std::vector<Index>, double>> held_; ///< sets and their K
     double heated_area_ = 0.0;                                ///< m2
-    double energy_in_ = 0.0, peak_ = 0.0, wall_s_ = 0.0;
+    /// The heat in through the sources and sinks and the heat conducted into held
+    /// elements (J), booked by the solver.
+    double energy_in() const { return solver_->books()[0]; }
+    double held_in() const { return solver_->books()[1]; }
+    /// The temperatures at the run's start (held sets at their own) and their
+    /// enthalpy above the initial temperature (J).
+    std::vector<double> start_temperatures() const;
+    double stored_at_start() const;
+    double peak_ = 0.0, wall_s_ = 0.0;
     double peak_grain_ = 0.0, peak_third_ = 0.0; ///< K, with track_peaks
     std::vector<unsigned char> past_tables_;     ///< ever above the last table temperature
     Index conducting_max_ = 0;

@@ -2,7 +2,7 @@
 
 #include "core/errors.hpp"
 
-#include <cvode/cvode.h>
+#include <cvodes/cvodes.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_klu.h>
@@ -44,6 +44,7 @@ struct CvodeSolver::Impl {
     const ThermalNetwork& net;
     ContextPtr ctx;
     VectorPtr y;
+    VectorPtr books; ///< the quadratures (book rates integrated since the last (re)init)
     MemoryPtr mem;
     MatrixPtr jac; ///< KLU only; declared before ls, so the solver goes first
     SolverPtr ls;
@@ -79,6 +80,11 @@ struct CvodeSolver::Impl {
     static int rhs(sunrealtype, N_Vector y, N_Vector ydot, void* data) {
         auto* self = static_cast<Impl*>(data);
         self->net.rhs(N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+        return 0;
+    }
+    static int book_rates(sunrealtype, N_Vector y, N_Vector rate, void* data) {
+        auto* self = static_cast<Impl*>(data);
+        self->net.book_rates(N_VGetArrayPointer(y), N_VGetArrayPointer(rate));
         return 0;
     }
     static int psetup(sunrealtype, N_Vector y, N_Vector, sunbooleantype, sunbooleantype* jcur,
@@ -130,6 +136,9 @@ CvodeSolver::CvodeSolver(const ThermalNetwork& network, std::vector<double> init
     impl_->check(CVodeSStolerances(mem, s.rtol, s.atol), "tolerances");
     impl_->check(CVodeSetUserData(mem, impl_.get()), "user data");
     impl_->check(CVodeSetMaxNumSteps(mem, s.max_steps), "max steps");
+    impl_->books.reset(N_VNew_Serial(ThermalNetwork::kBooks, ctx));
+    N_VConst(0.0, impl_->books.get());
+    impl_->check(CVodeQuadInit(mem, Impl::book_rates, impl_->books.get()), "quadrature init");
     if (s.linear_solver == LinearSolver::Klu) {
         network.jacobian(t_.data(), impl_->rows, impl_->cols, impl_->vals);
         impl_->jac.reset(
@@ -166,6 +175,10 @@ void CvodeSolver::advance(double t_out) {
     }
     const double* y = N_VGetArrayPointer(impl_->y.get());
     std::copy(y, y + t_.size(), t_.begin());
+    sunrealtype at = reached;
+    impl_->check(CVodeGetQuad(impl_->mem.get(), &at, impl_->books.get()), "quadratures");
+    const double* q = N_VGetArrayPointer(impl_->books.get());
+    std::copy(q, q + ThermalNetwork::kBooks, books_now_.begin());
     for (size_t i = 0; i < t_.size(); ++i)
         if (!std::isfinite(t_[i])) {
             std::ostringstream os;
@@ -180,6 +193,15 @@ void CvodeSolver::reinit() {
     before_reinit_ = stats();
     counted_ = true;
     impl_->check(CVodeReInit(impl_->mem.get(), time_, impl_->y.get()), "reinit");
+    for (size_t b = 0; b < books_now_.size(); ++b)
+        books_before_[b] += books_now_[b];
+    books_now_ = {};
+    N_VConst(0.0, impl_->books.get());
+    impl_->check(CVodeQuadReInit(impl_->mem.get(), impl_->books.get()), "quadrature reinit");
+}
+
+std::array<double, 2> CvodeSolver::books() const {
+    return {books_before_[0] + books_now_[0], books_before_[1] + books_now_[1]};
 }
 
 SolverStats CvodeSolver::stats() const {

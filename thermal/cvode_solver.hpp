@@ -42,6 +42,11 @@ class CvodeSolver final : public TemperatureSolver {
     SolverStats stats() const override;
     /// A run restarted from a checkpoint counts the work done before it.
     void add_prior_stats(const SolverStats& prior) override;
+    /// CVODE's quadratures of the book rates: integrated with the temperatures'
+    /// steps, outside their error test, so the temperatures are the same bits with
+    /// or without them.
+    std::array<double, 2> books() const override;
+    void add_prior_books(const std::array<double, 2>& prior) override { books_before_ = prior; }
 
   private:
     struct Impl;
@@ -50,6 +55,7 @@ class CvodeSolver final : public TemperatureSolver {
     /// After a reinit and before the next CVode call, the linear solver's counters
     /// still hold the last interval (CVODE zeroes them on that call): counted already.
     bool counted_ = false;
+    std::array<double, 2> books_before_{}, books_now_{}; ///< before the last reinit; since
     std::vector<double> t_;
     double time_;
 };

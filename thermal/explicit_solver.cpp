@@ -20,6 +20,10 @@ void ExplicitSolver::advance(double t_out) {
     const double h = span / static_cast<double>(n); // equal steps that land on t_out
     for (long k = 0; k < n; ++k) {
         net_.rhs(t_.data(), rate_.data());
+        double books[ThermalNetwork::kBooks];
+        net_.book_rates(t_.data(), books); // forward Euler too
+        for (int b = 0; b < ThermalNetwork::kBooks; ++b)
+            books_[static_cast<size_t>(b)] += h * books[b];
         for (size_t i = 0; i < t_.size(); ++i)
             t_[i] += h * rate_[i];
     }

@@ -4,6 +4,7 @@
 // Two implementations: CVODE (BDF, cvode_solver.hpp), the default, and forward
 // Euler at 0.9 of its stability limit (explicit_solver.hpp), to measure one
 // against the other (thermal.solver).
+#include <array>
 #include <vector>
 
 namespace abrade::thermal {
@@ -36,6 +37,13 @@ class TemperatureSolver {
     virtual SolverStats stats() const = 0;
     /// A run restarted from a checkpoint counts the work done before it.
     virtual void add_prior_stats(const SolverStats& prior) = 0;
+    /// The network's book rates (ThermalNetwork::book_rates) integrated from the
+    /// solver's start to time() alongside the temperatures (J): [0] the heat in
+    /// through the sources and sinks, [1] the heat conducted into held elements.
+    virtual std::array<double, 2> books() const = 0;
+    /// A run restarted from a checkpoint starts its books from the checkpoint's
+    /// (summed in the same order as the run that wrote it).
+    virtual void add_prior_books(const std::array<double, 2>& prior) = 0;
 };
 
 } // namespace abrade::thermal

@@ -35,6 +35,9 @@ void ThermalNetwork::add_source(HeatSource source) {
 void ThermalNetwork::set_fixed(const std::vector<Index>& elements) {
     for (const Index i : elements)
         fixed_[i] = 1;
+    fixed_list_.clear();
+    for (Index i = 0; i < size(); ++i)
+        if (fixed_[i]) fixed_list_.push_back(i);
 }
 
 void ThermalNetwork::set_contacts(const std::vector<ContactPair>& pairs) {

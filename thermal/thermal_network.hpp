@@ -87,6 +87,14 @@ class ThermalNetwork {
     double conduction_into(const double* temperature, const std::vector<Index>& set) const;
     /// Net power entering through the sources and sinks (W).
     double boundary_power(const double* temperature) const;
+    /// The heat's books at these temperatures, the rates the solvers integrate
+    /// alongside the temperatures (W): [0] boundary_power, [1] the power conducted
+    /// into the held elements (conduction_into the fixed ones; 0 without any).
+    static constexpr int kBooks = 2;
+    void book_rates(const double* temperature, double rate[kBooks]) const {
+        rate[0] = boundary_power(temperature);
+        rate[1] = fixed_list_.empty() ? 0.0 : conduction_into(temperature, fixed_list_);
+    }
 
     double capacity(Index i, double t) const {
         return material_.density * material_.heat_capacity(t) * volume_[i];
@@ -122,6 +130,7 @@ class ThermalNetwork {
     core::Incidence inc_;
     std::vector<HeatSource> sources_;
     std::vector<unsigned char> fixed_;
+    std::vector<Index> fixed_list_; ///< the held elements, sorted
     std::span<const unsigned char> broken_;
     /// Conducting contacts per element (both directions, other end in increasing
     /// order, so every element gathers in a fixed order): 2a of each.

@@ -174,10 +174,16 @@ output_interval = "0.1 ms"
     for (const int i : held)
         EXPECT_DOUBLE_EQ(temp[static_cast<size_t>(i)], 293.15) << "element " << i;
     EXPECT_GT(*std::max_element(temp.begin(), temp.end()), 293.15 + 50.0);
-    // The held set takes heat the sources do not book: no balance is claimed.
+    // The held set takes most of the heat (a cold face a few elements from the heated
+    // patch); booked alongside the temperatures (CVODES quadratures), what came in is
+    // what the others store plus what the held set took, within the target 1e-4
+    // (measured 3.6e-6; unbooked, the error would be the held share, about 0.96).
     const auto s = nlohmann::json::parse(read_file(dir / "summary.json"));
-    EXPECT_TRUE(s["thermal_energy_balance_error"].is_null());
-    EXPECT_EQ(s["thermal_energy_balance_note"], "not booked: elements held at a temperature");
+    const double in = s["energy_in_J"], taken = s["held_heat_J"];
+    EXPECT_GT(taken, 0.5 * in);
+    EXPECT_LT(s["thermal_energy_balance_error"].get<double>(), 1e-4);
+    std::printf("held set: in %.4g J, held %.4g J, stored %.4g J, balance %.3g\n", in, taken,
+                s["enthalpy_J"].get<double>(), s["thermal_energy_balance_error"].get<double>());
 }
 
 // The element-stress criterion publishes what it reads: each element's neighbourhood
