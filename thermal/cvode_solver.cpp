@@ -200,7 +200,7 @@ void CvodeSolver::reinit() {
     impl_->check(CVodeQuadReInit(impl_->mem.get(), impl_->books.get()), "quadrature reinit");
 }
 
-std::array<double, 2> CvodeSolver::books() const {
+Books CvodeSolver::books() const {
     return {books_before_[0] + books_now_[0], books_before_[1] + books_now_[1]};
 }
 

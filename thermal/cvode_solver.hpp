@@ -14,6 +14,8 @@
 
 namespace abrade::thermal {
 
+static_assert(std::tuple_size_v<Books> == ThermalNetwork::kBooks);
+
 enum class LinearSolver { Spgmr, Klu };
 
 struct CvodeSettings {
@@ -45,8 +47,8 @@ class CvodeSolver final : public TemperatureSolver {
     /// CVODE's quadratures of the book rates: integrated with the temperatures'
     /// steps, outside their error test, so the temperatures are the same bits with
     /// or without them.
-    std::array<double, 2> books() const override;
-    void add_prior_books(const std::array<double, 2>& prior) override { books_before_ = prior; }
+    Books books() const override;
+    void add_prior_books(const Books& prior) override { books_before_ = prior; }
 
   private:
     struct Impl;
@@ -55,7 +57,7 @@ class CvodeSolver final : public TemperatureSolver {
     /// After a reinit and before the next CVode call, the linear solver's counters
     /// still hold the last interval (CVODE zeroes them on that call): counted already.
     bool counted_ = false;
-    std::array<double, 2> books_before_{}, books_now_{}; ///< before the last reinit; since
+    Books books_before_{}, books_now_{}; ///< before the last reinit; since
     std::vector<double> t_;
     double time_;
 };

@@ -19,15 +19,15 @@ class ExplicitSolver final : public TemperatureSolver {
     double time() const override { return time_; }
     SolverStats stats() const override { return stats_; }
     void add_prior_stats(const SolverStats& prior) override { stats_ += prior; }
-    std::array<double, 2> books() const override { return books_; }
-    void add_prior_books(const std::array<double, 2>& prior) override { books_ = prior; }
+    Books books() const override { return books_; }
+    void add_prior_books(const Books& prior) override { books_ = prior; }
 
   private:
     const ThermalNetwork& net_;
     std::vector<double> t_, rate_;
     double time_, safety_;
     SolverStats stats_;
-    std::array<double, 2> books_{};
+    Books books_{};
 };
 
 /// Forward Euler at a fixed step (for the comparison benchmark); returns steps taken.

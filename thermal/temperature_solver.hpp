@@ -24,6 +24,9 @@ struct SolverStats {
     }
 };
 
+/// The heat's books a solver integrates (ThermalNetwork::book_rates), J.
+using Books = std::array<double, 2>;
+
 class TemperatureSolver {
   public:
     virtual ~TemperatureSolver() = default;
@@ -40,10 +43,10 @@ class TemperatureSolver {
     /// The network's book rates (ThermalNetwork::book_rates) integrated from the
     /// solver's start to time() alongside the temperatures (J): [0] the heat in
     /// through the sources and sinks, [1] the heat conducted into held elements.
-    virtual std::array<double, 2> books() const = 0;
+    virtual Books books() const = 0;
     /// A run restarted from a checkpoint starts its books from the checkpoint's
     /// (summed in the same order as the run that wrote it).
-    virtual void add_prior_books(const std::array<double, 2>& prior) = 0;
+    virtual void add_prior_books(const Books& prior) = 0;
 };
 
 } // namespace abrade::thermal

@@ -188,6 +188,11 @@ double ThermalNetwork::conduction_into(const double* t, const std::vector<Index>
     std::vector<unsigned char> in(static_cast<size_t>(size()), 0);
     for (const Index e : set)
         in[e] = 1;
+    return conduction_into(t, set, in);
+}
+
+double ThermalNetwork::conduction_into(const double* t, const std::vector<Index>& set,
+                                       const std::vector<unsigned char>& in) const {
     const PropertyTable& k_of_t = material_.conductivity;
     double q = 0.0;
     for (const Index e : set) {

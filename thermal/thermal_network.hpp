@@ -93,7 +93,7 @@ class ThermalNetwork {
     static constexpr int kBooks = 2;
     void book_rates(const double* temperature, double rate[kBooks]) const {
         rate[0] = boundary_power(temperature);
-        rate[1] = fixed_list_.empty() ? 0.0 : conduction_into(temperature, fixed_list_);
+        rate[1] = fixed_list_.empty() ? 0.0 : conduction_into(temperature, fixed_list_, fixed_);
     }
 
     double capacity(Index i, double t) const {
@@ -131,6 +131,9 @@ class ThermalNetwork {
     std::vector<HeatSource> sources_;
     std::vector<unsigned char> fixed_;
     std::vector<Index> fixed_list_; ///< the held elements, sorted
+    /// conduction_into with the set's membership flags given (`in`, per element).
+    double conduction_into(const double* temperature, const std::vector<Index>& set,
+                           const std::vector<unsigned char>& in) const;
     std::span<const unsigned char> broken_;
     /// Conducting contacts per element (both directions, other end in increasing
     /// order, so every element gathers in a fixed order): 2a of each.
