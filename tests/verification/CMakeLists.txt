@@ -11,7 +11,7 @@ endif()
 # Case-file scenes: the cantilever, the held sphere and the bulk of the heat bar take
 # minutes under the sanitizers, so that build runs only the small condition test.
 if(NOT ABRADE_SANITIZE)
-  abrade_test(verification_case_scenes verification SOURCES test_case_scenes.cpp
+  abrade_test(verification_case_scenes verification SOURCES test_case_scenes.cpp test_cut_sink.cpp
               LIBS abrade_core abrade_mechanics abrade_thermal)
   add_dependencies(verification_case_scenes abrade)
 endif()
