@@ -165,6 +165,9 @@ void build_flux(Scene& s) {
 void build_convection(Scene& s) {
     s.heat->add_convection(s.c, s.body);
 }
+void build_cut_sink(Scene& s) {
+    s.heat->add_cut_sink(s.body);
+}
 void build_contact_flux(Scene& s) {
     thermal::ContactFlux f;
     f.q = s.c.real("thermal.contact_flux");

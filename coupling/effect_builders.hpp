@@ -21,6 +21,7 @@ void build_debris_removal(Scene& s);
 void build_conduction(Scene& s);
 void build_flux(Scene& s);
 void build_convection(Scene& s);
+void build_cut_sink(Scene& s);
 void build_contact_flux(Scene& s);
 void build_friction_heating(Scene& s);
 void build_interface_limit(Scene& s);

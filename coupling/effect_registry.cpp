@@ -27,6 +27,13 @@ void check_flux(const core::CaseFile& c, const core::Shape&) {
         c.fail(c.has("thermal.flux") ? "thermal.flux" : "effects.list",
                "effect 'flux' needs thermal.flux > 0");
 }
+void check_cut_sink(const core::CaseFile& c, const core::Shape& shape) {
+    if (shape.kind != core::ShapeKind::Cap && shape.kind != core::ShapeKind::HalfSphere &&
+        shape.kind != core::ShapeKind::Cylinder)
+        c.fail("effects.list", "effect 'cut_sink' needs a body whose flat top is a disc (cap, "
+                               "half_sphere or cylinder), not a " +
+                                   core::to_string(shape.kind));
+}
 void check_temperature_stiffness(const core::CaseFile& c, const core::Shape&) {
     if (c.reals("material.youngs_modulus").size() != c.reals("material.temperatures").size())
         c.fail("material.youngs_modulus", "expected one value per material.temperatures entry");
@@ -218,6 +225,18 @@ std::vector<Effect> make_registry() {
          "",
          false,
          build_convection});
+    add({"cut_sink",
+         "the rest of the body beyond its flat top, a half-space at the initial temperature: "
+         "the top's disc conducts 4 a (Phi(T) - Phi(T_0)) into it (Phi the antiderivative of "
+         "K), each element its area's share",
+         "thermal",
+         {{"conduction", kHeatNowhere}},
+         {},
+         {"thermal.initial_temperature"},
+         "",
+         false,
+         build_cut_sink,
+         check_cut_sink});
     add({"contact_flux",
          "a flux density over each element touching the workpiece (pi R^2)",
          "thermal",

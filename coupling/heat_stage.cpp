@@ -182,6 +182,18 @@ void HeatStage::add_convection(const core::CaseFile& c, const core::Body& body) 
                              thermal::exposed_area(body, parts, heated_));
 }
 
+void HeatStage::add_cut_sink(const core::Body& body) {
+    std::vector<double> w = thermal::exposed_area(body, {"top"}, {});
+    const auto names = body.shape.part_names();
+    const double disc = body.shape.part_areas()[static_cast<size_t>(
+        std::find(names.begin(), names.end(), "top") - names.begin())];
+    const double a = std::sqrt(disc / kPi);
+    for (double& x : w) // a_i / (pi a^2) of the disc's 4 a
+        x *= 4.0 / (kPi * a);
+    network_->add_source(
+        thermal::CutSink{std::move(w), network_->material().conductivity, initial_});
+}
+
 void HeatStage::hold(const std::vector<Index>& set, double kelvin) {
     network_->set_fixed(set);
     held_.emplace_back(set, kelvin);

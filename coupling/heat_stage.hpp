@@ -47,6 +47,9 @@ class HeatStage final : public core::StateOwner {
     // What the effects add.
     void add_imposed_flux(const core::CaseFile& c, const core::Body& body);
     void add_convection(const core::CaseFile& c, const core::Body& body);
+    /// The rest of the body beyond its flat top (effect cut_sink): the top's disc on a
+    /// half-space at thermal.initial_temperature.
+    void add_cut_sink(const core::Body& body);
     void add_source(thermal::HeatSource s) { network_->add_source(std::move(s)); }
     /// A set held at a temperature (K) from the start.
     void hold(const std::vector<Index>& set, double kelvin);

@@ -12,6 +12,7 @@
 // conducting link): a torn-off element or a rattler takes none, else it would heat
 // without bound.
 #include "core/types.hpp"
+#include "thermal/property_table.hpp"
 
 #include <algorithm>
 #include <variant>
@@ -106,6 +107,23 @@ struct Convection {
     double slope(Index e) const { return h * area[e]; }
 };
 
-using HeatSource = std::variant<ImposedFlux, ContactFlux, FrictionHeating, Convection>;
+/// The rest of a body beyond a cut (effect cut_sink): a half-space at the far
+/// temperature T_0 touching the cut's disc of radius a. A disc at uniform temperature
+/// T on a half-space of constant K conducts 4 K a (T - T_0) into it (the
+/// constriction conductance, Carslaw and Jaeger 1959, section 8.2); with K(T), by the
+/// Kirchhoff transform the network's conduction uses, 4 a (Phi(T) - Phi(T_0)), Phi
+/// the antiderivative of K. Each element of the cut takes its area's share a_i / (pi
+/// a^2) of it at its own temperature.
+struct CutSink {
+    static constexpr bool through_conduction = false;
+    std::vector<double> weight; ///< 4 a_i / (pi a): m per element
+    PropertyTable conductivity;
+    double far = 293.15; ///< T_0, K
+    double rate(Index e, double t) const { return -(weight[e] * conductivity.integral(far, t)); }
+    /// K at T_0 (alumina's K falls as it heats, so this bounds the true slope).
+    double slope(Index e) const { return weight[e] * conductivity(far); }
+};
+
+using HeatSource = std::variant<ImposedFlux, ContactFlux, FrictionHeating, Convection, CutSink>;
 
 } // namespace abrade::thermal

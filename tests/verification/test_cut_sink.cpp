@@ -2,7 +2,7 @@
 // constriction conductance of a disc on a half-space, h = 4 K / (pi a), on the cut of
 // the bottom zone heated at its tip, against the whole half sphere under the same heat
 // (cases/verification/cut_sink.toml, cut_sink_half_sphere.toml), and against the cut
-// left adiabatic (h = 0), as every bottom-zone case had it.
+// left adiabatic (effect cut_sink left out), as every bottom-zone case had it.
 #include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -39,7 +39,8 @@ TEST(CutSink, BottomZoneCutMatchesTheHalfSphere) {
     const std::vector<double> sink = layer_rise("cut_sink", "cut_sink");
     const std::vector<double> whole = layer_rise("cut_sink_half_sphere", "cut_sink_whole");
     const std::vector<double> adiabatic =
-        layer_rise("cut_sink", "cut_adiabatic", " --set condition.cut_sink.h=0");
+        layer_rise("cut_sink", "cut_adiabatic",
+                   " --set 'effects.list=[\"conduction\",\"flux\",\"convection\"]'");
     ASSERT_EQ(sink.size(), whole.size());
     ASSERT_EQ(adiabatic.size(), whole.size());
     ASSERT_GT(whole.back(), 10.0);
@@ -50,7 +51,7 @@ TEST(CutSink, BottomZoneCutMatchesTheHalfSphere) {
                 100 * (sink.back() / whole.back() - 1), 100 * (mean(sink) / mean(whole) - 1),
                 adiabatic.back(), mean(adiabatic), 100 * (adiabatic.back() / whole.back() - 1),
                 100 * (mean(adiabatic) / mean(whole) - 1));
-    // The steady conductance holds the end within a few per cent (measured -0.4 %); early
+    // The steady conductance holds the end within a few per cent; early
     // the half sphere's layer lags (its mean over the run +19 %).
     EXPECT_NEAR(sink.back(), whole.back(), 0.05 * whole.back());
     EXPECT_NEAR(mean(sink), mean(whole), 0.25 * mean(whole));
