@@ -327,9 +327,13 @@ void HeatStage::add_measures(nlohmann::json& m, const core::Body& body,
         m["held_heat_J"] = held_in();
         change = stored - stored_at_start() + held_in();
     }
-    // Relative to the larger of the two flows (a run heated by its held sets alone
-    // brings nothing in through sources).
-    const double scale = std::max(std::abs(in), network_->any_fixed() ? std::abs(held_in()) : 0.0);
+    m["energy_out_J"] = energy_out();
+    // Relative to the largest of the flows: what the sources brought (the net in plus
+    // what the sinks took: against the net alone a sink that takes most of the heat
+    // would inflate the error), what the sinks took (a cooling body) and what the held
+    // sets took (a run heated by its held sets alone).
+    const double scale = std::max(
+        {in + energy_out(), energy_out(), network_->any_fixed() ? std::abs(held_in()) : 0.0});
     m["thermal_energy_balance_error"] = scale != 0.0 ? std::abs(change - in) / scale : 0.0;
     if (contact_conduction) m["conducting_contacts_max"] = conducting_max_;
     if (!heated_.empty()) {
@@ -367,6 +371,7 @@ void HeatStage::save(core::StateWriter& out) const {
     out.real("time", solver_->time());
     out.real("energy_in", energy_in());
     if (network_->any_fixed()) out.real("held_heat", held_in());
+    out.real("energy_out", energy_out());
     out.real("peak", peak_);
     if (!past_tables_.empty()) {
         out.reals("peaks_grain_third", {peak_grain_, peak_third_});
@@ -401,8 +406,9 @@ void HeatStage::restore(const core::StateReader& in) {
     const std::vector<double> st = in.reals("solver_stats");
     auto n = [&](size_t i) { return i < st.size() ? static_cast<long>(st[i]) : 0L; };
     solver_->add_prior_stats({n(0), n(1), n(2), n(3), n(4), n(5), n(6)});
-    solver_->add_prior_books(
-        {in.real("energy_in"), network_->any_fixed() ? in.real("held_heat") : 0.0});
+    solver_->add_prior_books({in.real("energy_in"),
+                              network_->any_fixed() ? in.real("held_heat") : 0.0,
+                              -in.real("energy_out")});
     peak_ = in.real("peak");
     if (!past_tables_.empty()) {
         const auto p = in.reals("peaks_grain_third");

@@ -120,6 +120,8 @@ class HeatStage final : public core::StateOwner {
     /// elements (J), booked by the solver.
     double energy_in() const { return solver_->books()[0]; }
     double held_in() const { return solver_->books()[1]; }
+    /// What left through the sinks (J, >= 0).
+    double energy_out() const { return -solver_->books()[2]; }
     /// The temperatures at the run's start (held sets at their own) and their
     /// enthalpy above the initial temperature (J).
     std::vector<double> start_temperatures() const;

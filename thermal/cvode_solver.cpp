@@ -201,7 +201,10 @@ void CvodeSolver::reinit() {
 }
 
 Books CvodeSolver::books() const {
-    return {books_before_[0] + books_now_[0], books_before_[1] + books_now_[1]};
+    Books b{};
+    for (size_t k = 0; k < b.size(); ++k)
+        b[k] = books_before_[k] + books_now_[k];
+    return b;
 }
 
 SolverStats CvodeSolver::stats() const {

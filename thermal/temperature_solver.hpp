@@ -25,7 +25,7 @@ struct SolverStats {
 };
 
 /// The heat's books a solver integrates (ThermalNetwork::book_rates), J.
-using Books = std::array<double, 2>;
+using Books = std::array<double, 3>;
 
 class TemperatureSolver {
   public:

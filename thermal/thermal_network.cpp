@@ -211,19 +211,22 @@ double ThermalNetwork::conduction_into(const double* t, const std::vector<Index>
     return q;
 }
 
-double ThermalNetwork::boundary_power(const double* t) const {
-    double p = 0.0;
+ThermalNetwork::BoundaryFlows ThermalNetwork::boundary_flows(const double* t) const {
+    BoundaryFlows f;
     for (Index e = 0; e < size(); ++e) {
         if (fixed_[e]) continue;
         const bool conducts = connected(e);
         for (const HeatSource& h : sources_)
             std::visit(
                 [&](const auto& src) {
-                    if (!src.through_conduction || conducts) p += src.rate(e, t[e]);
+                    if (src.through_conduction && !conducts) return;
+                    const double p = src.rate(e, t[e]);
+                    f.net += p;
+                    if (p < 0) f.out += p;
                 },
                 h);
     }
-    return p;
+    return f;
 }
 
 std::vector<double> exposed_area(const core::Body& body, const std::vector<std::string>& parts,

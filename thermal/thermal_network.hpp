@@ -85,15 +85,21 @@ class ThermalNetwork {
     /// Net power conducted into the elements of `set` (sorted) from the others through
     /// the intact beams and the conducting contacts (W; a held set's heat exchange).
     double conduction_into(const double* temperature, const std::vector<Index>& set) const;
-    /// Net power entering through the sources and sinks (W).
-    double boundary_power(const double* temperature) const;
+    struct BoundaryFlows {
+        double net = 0.0; ///< power entering through the sources and sinks (W)
+        double out = 0.0; ///< the part of it leaving, each element's and source's (W, <= 0)
+    };
+    BoundaryFlows boundary_flows(const double* temperature) const;
     /// The heat's books at these temperatures, the rates the solvers integrate
-    /// alongside the temperatures (W): [0] boundary_power, [1] the power conducted
-    /// into the held elements (conduction_into the fixed ones; 0 without any).
-    static constexpr int kBooks = 2;
+    /// alongside the temperatures (W): [0] the net boundary power, [1] the power
+    /// conducted into the held elements (conduction_into the fixed ones; 0 without
+    /// any), [2] the boundary power leaving (sinks: convection, the cut's sink).
+    static constexpr int kBooks = 3;
     void book_rates(const double* temperature, double rate[kBooks]) const {
-        rate[0] = boundary_power(temperature);
+        const BoundaryFlows f = boundary_flows(temperature);
+        rate[0] = f.net;
         rate[1] = fixed_list_.empty() ? 0.0 : conduction_into(temperature, fixed_list_, fixed_);
+        rate[2] = f.out;
     }
 
     double capacity(Index i, double t) const {
