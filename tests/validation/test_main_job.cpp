@@ -6,7 +6,7 @@
 // of its elastic; both grains' third body comes from the contact; without the
 // friction's heat it wears less than 5 % of that, without the workpiece nothing. The
 // figures against the tribometer are printed (docs/validation.md), not asserted; so
-// is SG against WFA: the issue asks that SG wear less, and this scene has SG wear 1.6
+// is SG against WFA: the issue asks that SG wear less, and this scene has SG wear 1.7
 // times more (its 6.5 N against 3.7 N does more friction work than its 2.2 times
 // stronger beams resist), a miss kept in docs/validation.md rather than hidden.
 #include "tests/test_util.hpp"
@@ -77,8 +77,8 @@ TEST(MainJob, PhysicalSceneWfaAndSg) {
                 wfa["third_body_from_the_contact_share"].get<double>(),
                 sg["third_body_from_the_contact_share"].get<double>());
     // The wear comes from the contact: the issue's location target, for both grains
-    // (86.7 % and 83.8 %, docs/validation.md). With the loaded cut's beams breakable
-    // SG's fell to 79.1 %: the cut, where the load enters, shed its own elements.
+    // (99.9 % and 97.4 %, docs/validation.md). With the loaded cut's beams breakable
+    // (and the cut adiabatic) SG's fell to 79.1 %: the cut shed its own elements.
     EXPECT_GE(wfa["third_body_from_the_contact_share"].get<double>(), 0.8);
     EXPECT_GE(sg["third_body_from_the_contact_share"].get<double>(), 0.8);
     // Controls: without the friction's heat, and without the workpiece (no contact, no
@@ -88,12 +88,12 @@ TEST(MainJob, PhysicalSceneWfaAndSg) {
                    " --set 'effects.list=[\"beams\", \"failure\", \"plane_contact\", \"friction\", "
                    "\"pair_contact\", \"adhesion\", \"load\", \"servo_descent\", \"settling\", "
                    "\"conduction\", \"convection\", \"contact_conduction\", \"melting\", "
-                   "\"temperature_stiffness\", \"temperature_strength\"]'");
+                   "\"temperature_stiffness\", \"temperature_strength\", \"cut_sink\"]'");
     const auto loose =
         summary_of("grain_coupled_wfa", "_no_workpiece",
                    " --set 'effects.list=[\"beams\", \"failure\", \"pair_contact\", \"adhesion\", "
                    "\"load\", \"conduction\", \"convection\", \"contact_conduction\", \"melting\", "
-                   "\"temperature_stiffness\", \"temperature_strength\"]'");
+                   "\"temperature_stiffness\", \"temperature_strength\", \"cut_sink\"]'");
     std::printf("controls: wear %.4g mm3 without heat, %.4g mm3 without the workpiece\n",
                 cold["wear_volume_mm3"].get<double>(), loose["wear_volume_mm3"].get<double>());
     EXPECT_LT(cold["wear_volume_mm3"].get<double>(), 0.05 * wfa["wear_volume_mm3"].get<double>());
