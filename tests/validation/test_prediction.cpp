@@ -5,7 +5,8 @@
 // takes WFA's fit with its table 2.2 times WFA's. Two scenes, each with its own fit:
 // the whole half spheres at the paper's load over their flat top (0.51; 41,671
 // elements each, about 40 minutes) and the bottom zones at the tribometer's load,
-// their cut loaded by Boussinesq's traction (about 8 minutes), each pair run at once
+// their cut loaded by Boussinesq's traction and draining into the grain above (effect
+// cut_sink; about 5 minutes), each pair run at once
 // on one thread each. What must hold: SG wears less than WFA, the workpiece carries
 // the load when sliding starts, and the heat is (1 - R_w) times the friction work less
 // what the interface limit passes to the workpiece. The figures against the
