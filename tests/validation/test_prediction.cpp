@@ -11,7 +11,8 @@
 // the load when sliding starts, and the heat is (1 - R_w) times the friction work less
 // what the interface limit passes to the workpiece. The figures against the
 // tribometer are printed, not asserted: the wear scatters between neighbouring
-// strengths and packings (docs/validation.md).
+// strengths and packings (docs/validation.md); the bottom zones' fit is on the mean
+// over eight packings (scripts/ensemble.py), and this test runs the shipped one.
 #include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
