@@ -15,6 +15,7 @@
 #include "thermal/property_table.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -116,10 +117,17 @@ struct Convection {
 /// a^2) of it at its own temperature.
 struct CutSink {
     static constexpr bool through_conduction = false;
-    std::vector<double> weight; ///< 4 a_i / (pi a): m per element
+    CutSink(std::vector<double> w, PropertyTable k, double t0)
+        : weight(std::move(w)), conductivity(std::move(k)), far(t0),
+          phi_far(conductivity.antiderivative(t0)) {}
+    std::vector<double> weight; ///< 4 a_i / (pi a): m per element, 0 off the cut
     PropertyTable conductivity;
-    double far = 293.15; ///< T_0, K
-    double rate(Index e, double t) const { return -(weight[e] * conductivity.integral(far, t)); }
+    double far;     ///< T_0, K
+    double phi_far; ///< Phi(T_0)
+    /// Off the cut (weight 0) no table lookup: the network asks every element.
+    double rate(Index e, double t) const {
+        return weight[e] == 0.0 ? 0.0 : -(weight[e] * (conductivity.antiderivative(t) - phi_far));
+    }
     /// K at T_0 (alumina's K falls as it heats, so this bounds the true slope).
     double slope(Index e) const { return weight[e] * conductivity(far); }
 };
