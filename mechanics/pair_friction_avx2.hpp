@@ -153,21 +153,39 @@ namespace avx2 {
 /// base + k, added to their elements' sums f and torque, lane after lane, in
 /// add_terms's order (wear_contacts.cpp): f[i] -= normal, torque[i] += r_i moment,
 /// f[j] += normal, torque[j] += r_j moment; touching bit k for lane base + k.
+/// Consecutive lanes of one lower element i (a row's pairs) keep i's sums in
+/// registers, loaded after every earlier lane's additions (an earlier row's pair
+/// may have i as its upper element) and stored once: the same additions in the
+/// same order, without a store-to-load round trip per pair on i's sums (which
+/// chained a row's pairs one after another). Within the run no lane writes i's
+/// sums through its upper element, since j > i.
 [[gnu::always_inline]] inline void add_rows(const FrictionLanes& l, int base, int n,
                                             unsigned touching, const __m256d* normal,
                                             const __m256d* moment, const double* radius, Vec3* f,
                                             Vec3* torque) {
-    for (int k = 0; k < n; ++k) {
-        if (!(touching & (1u << k))) continue;
-        const Index i = l.lane[base + k].i, j = l.lane[base + k].j;
+    int k = 0;
+    while (k < n) {
+        if (!(touching & (1u << k))) {
+            ++k;
+            continue;
+        }
+        const Index i = l.lane[base + k].i;
         double* fi = f[i].data();
         double* ti = torque[i].data();
-        double* fj = f[j].data();
-        double* tj = torque[j].data();
-        store3(fi, sub(load3(fi), normal[k]));
-        store3(ti, add(load3(ti), mul(_mm256_set1_pd(radius[i]), moment[k])));
-        store3(fj, add(load3(fj), normal[k]));
-        store3(tj, add(load3(tj), mul(_mm256_set1_pd(radius[j]), moment[k])));
+        const __m256d ri = _mm256_set1_pd(radius[i]);
+        __m256d sum_f = load3(fi), sum_t = load3(ti);
+        for (; k < n && l.lane[base + k].i == i; ++k) {
+            if (!(touching & (1u << k))) continue;
+            const Index j = l.lane[base + k].j;
+            double* fj = f[j].data();
+            double* tj = torque[j].data();
+            sum_f = sub(sum_f, normal[k]);
+            sum_t = add(sum_t, mul(ri, moment[k]));
+            store3(fj, add(load3(fj), normal[k]));
+            store3(tj, add(load3(tj), mul(_mm256_set1_pd(radius[j]), moment[k])));
+        }
+        store3(fi, sum_f);
+        store3(ti, sum_t);
     }
 }
 } // namespace avx2
