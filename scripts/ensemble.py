@@ -58,6 +58,11 @@ def run_one(abrade, case, out, seed, bodies, sets, reuse):
 
 
 def stats(values):
+    # A measure a scene does not make (summary.json leaves it out) is NaN, and so are
+    # its figures; statistics.stdev cannot take a NaN.
+    values = [v for v in values if v is not None and math.isfinite(v)]
+    if not values:
+        return float("nan"), float("nan"), float("nan")
     m = statistics.fmean(values)
     sd = statistics.stdev(values) if len(values) > 1 else float("nan")
     return m, sd, sd / math.sqrt(len(values))
@@ -109,7 +114,9 @@ def main():
                 row.append(f"{v[k]:.4g}")
             lines.append(f"| {label} | " + " | ".join(row) + " | |")
         lines.append("")
-        result["cases"][name] = {"runs": [{m: s.get(m) for m in MEASURES} for s in runs],
+        result["cases"][name] = {"runs": [dict({m: s.get(m) for m in MEASURES}, seed=seed,
+                                               wall_s=s["_wall"])
+                                          for seed, s in zip(done, runs)],
                                  "summary": summary}
     if len(names) == 2 and all(n in result["cases"] for n in names):
         w = [result["cases"][n]["summary"]["wear_volume_mm3"] for n in names]

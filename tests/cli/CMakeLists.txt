@@ -7,6 +7,9 @@ add_dependencies(cli_scene_effects abrade)
 add_test(NAME plot_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_script.sh
                                    $<TARGET_FILE:abrade> ${PROJECT_SOURCE_DIR})
 set_tests_properties(plot_script PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT ${ABRADE_TEST_ENV})
+add_test(NAME ensemble_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_ensemble_script.sh
+                                       $<TARGET_FILE:abrade> ${PROJECT_SOURCE_DIR})
+set_tests_properties(ensemble_script PROPERTIES LABELS unit TIMEOUT 300 ENVIRONMENT ${ABRADE_TEST_ENV})
 abrade_test(cli_determinism unit SOURCES test_thread_determinism.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_determinism abrade)
 abrade_test(cli_restart unit SOURCES test_restart.cpp

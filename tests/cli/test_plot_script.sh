@@ -4,21 +4,7 @@ set -euo pipefail
 abrade=$1; src=$2
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-cat > "$dir/case.toml" <<TOML
-[case]
-name = "plot_small"
-[body]
-shape = "cap"
-diameter = "100 um"
-top_radius = "40 um"
-element_radius = "3 um"
-[effects]
-list = ["beams", "failure", "plane_contact", "friction", "pair_contact", "load", "conduction",
-        "contact_flux", "temperature_strength"]
-[run]
-t_end = "0.05 ms"
-output_interval = "0.01 ms"
-TOML
+cp "$src/tests/data/heated_cap_small.toml" "$dir/case.toml"
 "$abrade" run "$dir/case.toml" -q -o "$dir/out"
 /usr/bin/python3 "$src/viz/scripts/plot_results.py" "$dir/out"
 for f in wear.png temperature.png beams.png profile.png; do
