@@ -44,7 +44,7 @@ def main():
         name, _, value = r.partition("=")
         refs.append((name, float(value)))
 
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    fig, ax = plt.subplots(figsize=(8, 5.5))
     entries = []
     for item in a.ensembles:
         path, _, label = item.partition("=")
@@ -76,7 +76,8 @@ def main():
     ax.set_ylabel(a.measure)
     ax.set_title("mean +- standard error over packings" +
                  ("; dashed: measured" if refs else ""))
-    ax.legend(fontsize=8)
+    # Below the axes: packings spread over the whole height near a threshold.
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2)
     fig.tight_layout()
     fig.savefig(a.out, dpi=120)
     print(f"ensemble_plot: {len(entries)} series to {a.out}")
