@@ -12,7 +12,7 @@
 // what the interface limit passes to the workpiece. The figures against the
 // tribometer are printed, not asserted: the wear scatters between neighbouring
 // strengths and packings (docs/validation.md); the bottom zones' fit is on the mean
-// over eight packings (scripts/ensemble.py), and this test runs the shipped one.
+// over sixteen packings (scripts/ensemble.py), and this test runs the shipped one.
 #include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>

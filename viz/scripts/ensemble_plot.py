@@ -12,7 +12,6 @@ logarithmic axis, since near a threshold packings spread over decades.
 import argparse
 import json
 import math
-import statistics
 import sys
 
 import matplotlib
@@ -28,7 +27,7 @@ def series_of(path):
         runs = case["runs"]
         # Older files left the seed out: the runs are in the order of the seeds.
         seeds = [r.get("seed", s) for r, s in zip(runs, e["seeds"])]
-        yield name, seeds, runs
+        yield name, seeds, runs, case["summary"]
 
 
 def main():
@@ -48,20 +47,22 @@ def main():
     entries = []
     for item in a.ensembles:
         path, _, label = item.partition("=")
-        for name, seeds, runs in series_of(path):
-            entries.append((f"{name} ({label})" if label else name, name, seeds, runs))
+        for name, seeds, runs, summary in series_of(path):
+            entries.append((f"{name} ({label})" if label else name, name, seeds, runs, summary))
     if not entries:
         sys.exit("ensemble_plot: no cases in the files given")
     width = 0.6 / len(entries)
-    for k, (label, name, seeds, runs) in enumerate(entries):
+    for k, (label, name, seeds, runs, summary) in enumerate(entries):
         pairs = [(s, r.get(a.measure)) for s, r in zip(seeds, runs)]
         pairs = [(s, v) for s, v in pairs if v is not None and math.isfinite(v)]
         if not pairs:
             sys.exit(f"ensemble_plot: no finite '{a.measure}' in {label}")
         xs = [s - 0.3 + width * (k + 0.5) for s, _ in pairs]
         vs = [v for _, v in pairs]
-        mean = statistics.fmean(vs)
-        se = statistics.stdev(vs) / math.sqrt(len(vs)) if len(vs) > 1 else 0.0
+        # The ensemble's own figures (scripts/ensemble.py), not computed again here.
+        mean = summary[a.measure]["mean"]
+        se = summary[a.measure]["standard error"]
+        se = se if math.isfinite(se) else 0.0 # one packing
         line = ax.plot(xs, vs, "o", label=f"{label}: {mean:.3g} +- {se:.2g}")[0]
         lo, hi = min(s for s, _ in pairs) - 0.4, max(s for s, _ in pairs) + 0.4
         ax.hlines(mean, lo, hi, colors=line.get_color(), linewidth=1)
