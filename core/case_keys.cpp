@@ -149,8 +149,14 @@ std::vector<KeySpec> make_keys() {
           0, 1);
     add("thermal.solver", T::String, "-", "\"cvode\"",
         "Time integrator of the temperatures: cvode (BDF, variable step, rtol/atol) or "
-        "explicit (forward Euler at 0.9 of its stability limit, for comparison).")
+        "explicit (forward Euler on each element's enthalpy at thermal.explicit_fraction of "
+        "its stability limit, the heat's books closed to round-off; docs/study.md: what "
+        "each costs).")
         .choices = {"cvode", "explicit"};
+    range(add("thermal.explicit_fraction", T::Real, "-", "0.9",
+              "explicit: the step as a fraction of forward Euler's stability limit (taken "
+              "anew every coupling interval); each interval takes equal steps no longer."),
+          1e-6, 1);
     add("thermal.linear_solver", T::String, "-", "\"spgmr\"",
         "CVODE's linear solver: spgmr (Krylov, Jacobi preconditioner, matrix-free) or klu "
         "(sparse direct on the assembled Jacobian). README, Heat: which is faster where.")

@@ -200,8 +200,8 @@ std::vector<Effect> make_registry() {
          {},
          {},
          {"material.*", "thermal.radius_ratio", "thermal.initial_temperature", "thermal.fixed_sets",
-          "thermal.solver", "thermal.linear_solver", "thermal.rtol", "thermal.atol",
-          "thermal.max_steps", "coupling.interval"},
+          "thermal.solver", "thermal.explicit_fraction", "thermal.linear_solver", "thermal.rtol",
+          "thermal.atol", "thermal.max_steps", "coupling.interval"},
          "temperatures, solver statistics, heat in so far",
          false,
          build_conduction});

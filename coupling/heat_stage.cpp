@@ -142,6 +142,7 @@ HeatStage::HeatStage(const core::CaseFile& c, const core::Body& body) {
     cvode_.max_steps = c.integer("thermal.max_steps");
     cvode_.atol = c.real("thermal.atol");
     explicit_ = c.string("thermal.solver") == "explicit";
+    explicit_fraction_ = c.real("thermal.explicit_fraction");
     cvode_.linear_solver = c.string("thermal.linear_solver") == "klu"
                                ? thermal::LinearSolver::Klu
                                : thermal::LinearSolver::Spgmr;
@@ -218,7 +219,8 @@ void HeatStage::start(std::span<const unsigned char> broken) {
 
 void HeatStage::make_solver(std::vector<double> start, double t0) {
     if (explicit_)
-        solver_ = std::make_unique<thermal::ExplicitSolver>(*network_, std::move(start), t0);
+        solver_ = std::make_unique<thermal::ExplicitSolver>(*network_, std::move(start), t0,
+                                                            explicit_fraction_);
     else
         solver_ = std::make_unique<thermal::CvodeSolver>(*network_, std::move(start), t0, cvode_);
 }

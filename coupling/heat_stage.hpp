@@ -112,8 +112,9 @@ class HeatStage final : public core::StateOwner {
     std::unique_ptr<thermal::TemperatureSolver> solver_;
     thermal::CvodeSettings cvode_;
     bool explicit_ = false;
-    double initial_ = 293.15;   ///< K
-    std::vector<Index> heated_; ///< elements receiving the imposed flux
+    double explicit_fraction_ = 0.9; ///< thermal.explicit_fraction
+    double initial_ = 293.15;        ///< K
+    std::vector<Index> heated_;      ///< elements receiving the imposed flux
     std::vector<std::pair<std::vector<Index>, double>> held_; ///< sets and their K
     double heated_area_ = 0.0;                                ///< m2
     /// The heat in through the sources and sinks and the heat conducted into held

@@ -10,7 +10,7 @@ namespace abrade::thermal {
 
 ExplicitSolver::ExplicitSolver(const ThermalNetwork& network, std::vector<double> initial,
                                double t0, double safety)
-    : net_(network), t_(std::move(initial)), rate_(t_.size()), time_(t0), safety_(safety) {}
+    : net_(network), t_(std::move(initial)), power_(t_.size()), time_(t0), safety_(safety) {}
 
 void ExplicitSolver::advance(double t_out) {
     if (t_out <= time_) return;
@@ -18,14 +18,23 @@ void ExplicitSolver::advance(double t_out) {
     const double span = t_out - time_;
     const auto n = std::max<long>(1, static_cast<long>(std::ceil(span / std::min(dt, span))));
     const double h = span / static_cast<double>(n); // equal steps that land on t_out
+    const PropertyTable& c_p = net_.material().heat_capacity;
+    const double density = net_.material().density;
+    const std::vector<double>& volume = net_.volume();
     for (long k = 0; k < n; ++k) {
-        net_.rhs(t_.data(), rate_.data());
+        net_.power(t_.data(), power_.data());
         double books[ThermalNetwork::kBooks];
         net_.book_rates(t_.data(), books); // forward Euler too
         for (int b = 0; b < ThermalNetwork::kBooks; ++b)
             books_[static_cast<size_t>(b)] += h * books[b];
+        // Each element's enthalpy takes the step's heat, and its temperature follows
+        // from c_p's antiderivative: the heat the books count is the heat stored,
+        // whatever c_p does over the step (a step in T would store C(T) dT, off by
+        // c_p' dT^2 / 2 per step).
         for (size_t i = 0; i < t_.size(); ++i)
-            t_[i] += h * rate_[i];
+            if (power_[i] != 0.0)
+                t_[i] = c_p.inverse_antiderivative(c_p.antiderivative(t_[i]) +
+                                                   h * power_[i] / (density * volume[i]));
     }
     stats_.steps += n;
     stats_.rhs_evals += n;

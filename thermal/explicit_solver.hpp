@@ -1,9 +1,11 @@
 #pragma once
 // Forward Euler for the conduction network at a fraction of its stability limit,
 // the limit taken anew at the start of every advance (capacities and conductivities
-// follow the temperatures). For comparison with CVODE: explicit stepping needs no
-// linear algebra but takes steps of the order of the smallest element's diffusion
-// time, so tiny elements make it expensive (thermal.solver = "explicit").
+// follow the temperatures), stepping each element's enthalpy by its power and
+// taking the temperature from c_p's antiderivative, so the heat's books close to
+// round-off. Explicit stepping needs no linear algebra but takes steps of the order
+// of the smallest element's diffusion time, so tiny elements make it expensive
+// (thermal.solver = "explicit"; what it costs against CVODE: docs/study.md).
 #include "thermal/temperature_solver.hpp"
 #include "thermal/thermal_network.hpp"
 
@@ -24,7 +26,7 @@ class ExplicitSolver final : public TemperatureSolver {
 
   private:
     const ThermalNetwork& net_;
-    std::vector<double> t_, rate_;
+    std::vector<double> t_, power_; ///< K; W per element (the step's)
     double time_, safety_;
     SolverStats stats_;
     Books books_{};

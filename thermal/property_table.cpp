@@ -40,6 +40,23 @@ double PropertyTable::antiderivative(double temperature) const {
     return cumulative_[k] + d * (v_[k] + 0.5 * d * (v_[k + 1] - v_[k]) / (t_[k + 1] - t_[k]));
 }
 
+double PropertyTable::inverse_antiderivative(double value) const {
+    if (value <= 0.0) return t_.front() + value / v_.front();
+    const std::size_t n = t_.size();
+    if (value >= cumulative_.back()) return t_.back() + (value - cumulative_.back()) / v_.back();
+    // The segment k with cumulative_[k] <= value < cumulative_[k + 1].
+    std::size_t k =
+        static_cast<std::size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), value) -
+                                 cumulative_.begin()) -
+        1;
+    k = std::min(k, n - 2);
+    // value - cumulative_[k] = v_k d + s d^2 / 2, d = T - t_k: the root that is 0 at 0,
+    // in the form without cancellation.
+    const double r = value - cumulative_[k];
+    const double s = (v_[k + 1] - v_[k]) / (t_[k + 1] - t_[k]);
+    return t_[k] + 2.0 * r / (v_[k] + std::sqrt(v_[k] * v_[k] + 2.0 * s * r));
+}
+
 double PropertyTable::mean(double a, double b) const {
     // Below a relative span of 1e-9 the difference quotient loses its digits; the
     // property is linear there to far better than that.

@@ -25,6 +25,10 @@ class PropertyTable {
     /// table's points (exact for the piecewise-linear table, held values outside;
     /// O(log n), no allocation; the Kirchhoff transform of the conduction network).
     double antiderivative(double temperature) const;
+    /// The temperature whose antiderivative is `value`: the inverse of antiderivative
+    /// for a table of positive finite values (a heat capacity), which makes it strictly
+    /// increasing; within a segment the root of its quadratic.
+    double inverse_antiderivative(double value) const;
     /// Integral of the property from a to b: antiderivative(b) - antiderivative(a).
     double integral(double a, double b) const;
     /// Mean of the property over [a, b] (its value at a when a == b).

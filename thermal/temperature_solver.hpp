@@ -2,8 +2,8 @@
 // What a scene needs of a time integrator for the element temperatures: advance to
 // a time, restart after the coefficients jumped, the temperatures, its statistics.
 // Two implementations: CVODE (BDF, cvode_solver.hpp), the default, and forward
-// Euler at 0.9 of its stability limit (explicit_solver.hpp), to measure one
-// against the other (thermal.solver).
+// Euler on the enthalpies at a fraction of its stability limit (explicit_solver.hpp;
+// thermal.solver, thermal.explicit_fraction).
 #include <array>
 #include <vector>
 

@@ -61,6 +61,14 @@ void ThermalNetwork::set_contacts(const std::vector<ContactPair>& pairs) {
 }
 
 void ThermalNetwork::rhs(const double* t, double* rate) const {
+    flows(t, rate, true);
+}
+
+void ThermalNetwork::power(const double* t, double* q) const {
+    flows(t, q, false);
+}
+
+void ThermalNetwork::flows(const double* t, double* out, bool per_capacity) const {
     const Index n = size();
     phi_.resize(static_cast<size_t>(n));
     const PropertyTable& k_of_t = material_.conductivity;
@@ -72,7 +80,7 @@ void ThermalNetwork::rhs(const double* t, double* rate) const {
 #pragma omp for schedule(static)
         for (Index e = 0; e < n; ++e) {
             if (fixed_[e]) {
-                rate[e] = 0.0;
+                out[e] = 0.0;
                 continue;
             }
             double q = 0.0;
@@ -95,7 +103,7 @@ void ThermalNetwork::rhs(const double* t, double* rate) const {
                         if (!src.through_conduction || conducting > 0) q += src.rate(e, t[e]);
                     },
                     h);
-            rate[e] = q / capacity(e, t[e]);
+            out[e] = per_capacity ? q / capacity(e, t[e]) : q;
         }
     }
 }

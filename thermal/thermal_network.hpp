@@ -70,6 +70,9 @@ class ThermalNetwork {
     /// dT/dt. Uses a scratch buffer of the network (Phi per element), so one network
     /// is not to be evaluated from two threads at once (it parallelises inside).
     void rhs(const double* temperature, double* rate) const;
+    /// The net power into each element (W): rhs times the capacity, before the
+    /// division (0 for a held element). The explicit solver steps the enthalpy by it.
+    void power(const double* temperature, double* power) const;
     /// Diagonal of d(rate)/dT with the coefficients frozen at T (for the preconditioner).
     void jacobian_diagonal(const double* temperature, double* diag) const;
     /// The Jacobian d(rate)/dT in compressed rows, coefficients (K, C) frozen at T:
@@ -121,6 +124,8 @@ class ThermalNetwork {
     }
 
   private:
+    /// rhs (per_capacity) or power: one loop, so the two cannot drift apart.
+    void flows(const double* temperature, double* out, bool per_capacity) const;
     /// -d(power)/dT of the sources at element e (W/K).
     double source_slope(Index e) const {
         double s = 0.0;

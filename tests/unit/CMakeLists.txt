@@ -4,7 +4,7 @@ abrade_test(unit_viz unit SOURCES test_body_file.cpp test_vtk_series.cpp
             LIBS abrade_viz ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS unit_viz MODULES ${VTK_LIBRARIES})
 abrade_test(unit_thermal unit SOURCES test_property_table.cpp test_thermal_jacobian.cpp
-            test_contact_radius.cpp
+            test_contact_radius.cpp test_explicit_solver.cpp
             LIBS abrade_thermal)
 abrade_test(unit_mechanics unit SOURCES test_adhesion.cpp test_integrator.cpp test_thread_shares.cpp
             test_workpiece_planes.cpp test_servo_descent.cpp test_energy_watch.cpp

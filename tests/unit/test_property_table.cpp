@@ -142,3 +142,20 @@ TEST(PropertyTable, ScanAndBisectionFindTheSameSegment) {
     EXPECT_TRUE(std::isnan(long_table(std::nan(""))));
     EXPECT_GT(checked, 4000);
 }
+
+// The explicit heat solver steps enthalpies and takes the temperature back from c_p's
+// antiderivative: the inverse must return the temperature it was given, inside the
+// table, at its points and outside it (held values), for rising and falling tables.
+TEST(PropertyTable, InverseAntiderivativeReturnsTheTemperature) {
+    const PropertyTable c_p({293.15, 473.15, 923.15}, {780.0, 1046.0, 1225.0});
+    const PropertyTable falling = conductivity();
+    const PropertyTable single({293.15}, {780.0});
+    for (const PropertyTable* table : {&c_p, &falling, &single})
+        for (double t = 100.0; t < 3000.0; t += 7.3) {
+            EXPECT_NEAR(table->inverse_antiderivative(table->antiderivative(t)), t, 1e-9 * t);
+        }
+    for (const double t : c_p.temperatures())
+        EXPECT_NEAR(c_p.inverse_antiderivative(c_p.antiderivative(t)), t, 1e-9 * t);
+    // By hand: 10 K above 20 C takes 780 * 10 + (266 / 180) * 100 / 2 J/kg.
+    EXPECT_NEAR(c_p.inverse_antiderivative(7800.0 + 266.0 / 180.0 * 50.0), 303.15, 1e-9);
+}
