@@ -1,7 +1,7 @@
 // The explicit heat solver steps each element's enthalpy: the heat its books count
 // is the heat the elements store, to round-off, though c_p follows the temperature
 // and the steps are as long as stability allows.
-#include "core/packing.hpp"
+#include "tests/unit/small_cube.hpp"
 #include "thermal/explicit_solver.hpp"
 #include "thermal/thermal_network.hpp"
 
@@ -14,14 +14,6 @@ using namespace abrade::thermal;
 
 namespace {
 constexpr double kT0 = 293.15;
-
-core::Body cube() {
-    core::PackingParams p;
-    p.shape.kind = core::ShapeKind::Box;
-    p.shape.size = Vec3(30e-6, 30e-6, 30e-6);
-    p.radius_mean = 3e-6;
-    return core::pack(p);
-}
 } // namespace
 
 // A cube heated on its top by 5e9 W/m2 and cooled by convection on its bottom, one
@@ -31,7 +23,7 @@ core::Body cube() {
 // held element took) to 1e-10; a step in temperature (C(T) dT) misses by c_p' dT^2 / 2
 // a step, which this heating makes 2e-3 of the heat.
 TEST(ExplicitSolver, StoresTheHeatItsBooksCount) {
-    const core::Body b = cube();
+    const core::Body b = test::small_cube();
     ThermalNetwork net(b, Material{}, 0.9430);
     net.set_flux(5e9, exposed_area(b, {"top"}));
     net.set_convection(1e5, kT0, exposed_area(b, {"bottom"}));

@@ -1,7 +1,7 @@
 // The assembled conduction Jacobian (for CVODE's KLU solver) against finite
 // differences of the right-hand side, and the two linear solvers against each other
 // on a body whose beams break and whose contacts change between intervals.
-#include "core/packing.hpp"
+#include "tests/unit/small_cube.hpp"
 #include "thermal/cvode_solver.hpp"
 #include "thermal/thermal_network.hpp"
 
@@ -15,14 +15,6 @@ using namespace abrade::thermal;
 
 namespace {
 constexpr double kT0 = 293.15;
-
-core::Body cube() {
-    core::PackingParams p;
-    p.shape.kind = core::ShapeKind::Box;
-    p.shape.size = Vec3(30e-6, 30e-6, 30e-6);
-    p.radius_mean = 3e-6;
-    return core::pack(p);
-}
 
 // Table 2's K(T); c_p constant, so that the Jacobian (coefficients frozen at T) is the
 // exact derivative and finite differences can check every entry.
@@ -43,7 +35,7 @@ std::vector<double> warm_field(const core::Body& b) {
 } // namespace
 
 TEST(ThermalJacobian, MatchesFiniteDifferencesOfTheRhs) {
-    const core::Body b = cube();
+    const core::Body b = test::small_cube();
     ThermalNetwork net(b, alumina_constant_cp(), 0.9430);
     net.set_convection(1e4, kT0, exposed_area(b, {"top", "bottom"}));
     net.set_fixed({0});
@@ -87,7 +79,7 @@ TEST(ThermalJacobian, MatchesFiniteDifferencesOfTheRhs) {
 }
 
 TEST(ThermalJacobian, KluAndSpgmrAgreeAsBeamsBreakAndContactsChange) {
-    const core::Body b = cube();
+    const core::Body b = test::small_cube();
     std::vector<double> result[2];
     for (int solver = 0; solver < 2; ++solver) {
         ThermalNetwork net(b, Material{}, 0.9430); // Table 2, K and c_p follow T
