@@ -203,6 +203,20 @@ TEST(Restart, HalfAndHalfIsBitForBitWithoutBeams) {
     EXPECT_TRUE(h5::exists(elements, "angular_velocity"));
 }
 
+// The explicit heat solver: its temperatures and books continue from the checkpoint,
+// each interval's steps taken from the limit at its start as before.
+TEST(Restart, HalfAndHalfIsBitForBitWithTheExplicitHeatSolver) {
+    const fs::path dir = temp_dir("restart_explicit");
+    std::string c = small_coupled_case("restart_explicit");
+    const std::string heat = "[thermal]\n";
+    c.replace(c.find(heat), heat.size(), heat + "solver = \"explicit\"\nexplicit_fraction = 0.5\n");
+    write_file(dir / "case.toml", c);
+    expect_half_and_half_bit_for_bit(dir);
+    const auto s = summary(dir / "full");
+    EXPECT_EQ(s["thermal_solver"], "explicit");
+    EXPECT_LT(s["thermal_energy_balance_error"].get<double>(), 1e-10);
+}
+
 // The servo's descent (its velocity and stiffness) and damping in its frame are
 // state too.
 TEST(Restart, HalfAndHalfIsBitForBitWithTheServoDescent) {
