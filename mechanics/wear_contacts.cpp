@@ -833,16 +833,22 @@ std::vector<WearContacts::Touch> WearContacts::touching_pairs(const ElementState
     std::vector<Touch> out;
     if (!pairs_ || list_.offset.empty()) return out;
     const Index n = s.size();
-    for (Index i = 0; i < n; ++i)
-        for (Index p = list_.offset[i]; p < list_.offset[i + 1]; ++p) {
+    // Each pair once, from its lower element's row (its entries from upper_ on, in
+    // row order); the square root only for a pair within a hair of touching (what
+    // decides is the overlap, computed as always).
+    for (Index i = 0; i < n; ++i) {
+        if (removed(s.fixed[i])) continue;
+        for (Index p = upper_[static_cast<size_t>(i)]; p < list_.offset[i + 1]; ++p) {
             const Index j = list_.index[p];
-            if (j < i) continue;
             const double reach = contact_reach(i, j, p, beams);
-            if (reach < 0 || removed(s.fixed[i]) || removed(s.fixed[j])) continue;
-            const double overlap = reach - (s.x[j] - s.x[i]).norm();
+            if (reach < 0 || removed(s.fixed[j])) continue;
+            const Vec3 d = s.x[j] - s.x[i];
+            if (d.squaredNorm() > reach * reach * (1.0 + 1e-9)) continue;
+            const double overlap = reach - d.norm();
             if (overlap > 0)
                 out.push_back({i, j, overlap, radius_[i] * radius_[j] / (radius_[i] + radius_[j])});
         }
+    }
     return out;
 }
 
