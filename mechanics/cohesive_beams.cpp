@@ -649,16 +649,23 @@ void CohesiveBeams::clear(Index k) {
 }
 
 double CohesiveBeams::strain_energy(const ElementState& s) const {
-    double total = 0.0;
-    for (Index k = 0; k < size(); ++k) {
+    // Each beam's energy on the threads, summed in beam order on one: the same bits
+    // on any thread count.
+    const Index nb = size();
+    energy_.resize(hot_.size());
+#pragma omp parallel for schedule(static)
+    for (Index k = 0; k < nb; ++k) {
         if (broken_[k]) continue;
         const Hot& b = hot_[k];
         const Kinematics m = kinematics(b, s);
         // Strain energy of the clamped-clamped beam for these end rotations.
-        total += 0.5 * m.axial * m.axial * b.l0 / b.ea +
-                 m.kb * (m.phi_i.squaredNorm() + m.phi_i.dot(m.phi_j) + m.phi_j.squaredNorm()) +
-                 0.5 * b.gj / m.len * m.psi * m.psi;
+        energy_[k] = 0.5 * m.axial * m.axial * b.l0 / b.ea +
+                     m.kb * (m.phi_i.squaredNorm() + m.phi_i.dot(m.phi_j) + m.phi_j.squaredNorm()) +
+                     0.5 * b.gj / m.len * m.psi * m.psi;
     }
+    double total = 0.0;
+    for (Index k = 0; k < nb; ++k)
+        if (!broken_[k]) total += energy_[k];
     return total;
 }
 

@@ -241,6 +241,7 @@ class CohesiveBeams final : public core::StateOwner {
     std::vector<Index> i_, j_; ///< ends, for callers (the kernel reads hot_)
     std::vector<double> rb_, e_, nu_, strength_, break_time_; ///< section radius, E_mu, ...
     std::vector<double> sigma_vm_, sigma_, tau_, sigma_eq_;   ///< only after update_stress
+    mutable std::vector<double> energy_;                      ///< per beam, strain_energy's scratch
     FailureCriterion criterion_ = FailureCriterion::VonMises;
     double inverse_ratio_ = 1.0; ///< sigma_t / sigma_c, Coulomb-Mohr
     /// Per beam, with set_ratio_per_beam; inverse_ratio_ is then their largest.
