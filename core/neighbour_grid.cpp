@@ -1,15 +1,18 @@
 #include "core/neighbour_grid.hpp"
 
+#include "core/errors.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace abrade::core {
 
 Eigen::Vector3i NeighbourGrid::cell_coords(const Vec3& p) const {
     Eigen::Vector3i c;
-    for (int a = 0; a < 3; ++a) {
-        const int v = static_cast<int>(std::floor((p[a] - origin_[a]) * inv_cell_));
-        c[a] = std::clamp(v, 0, dims_[a] - 1);
+    for (int a = 0; a < 3; ++a) { // clamped before the cast: a far point stays defined
+        const double v = std::floor((p[a] - origin_[a]) * inv_cell_);
+        c[a] = static_cast<int>(std::clamp(v, 0.0, static_cast<double>(dims_[a] - 1)));
     }
     return c;
 }
@@ -21,15 +24,33 @@ long NeighbourGrid::cell_of(const Vec3& p) const {
 
 void NeighbourGrid::build(std::span<const Vec3> points, double cell_size) {
     Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
-    for (const Vec3& p : points) {
+    for (size_t i = 0; i < points.size(); ++i) {
+        const Vec3& p = points[i];
+        if (!p.allFinite())
+            throw NumericalError("neighbour grid: non-finite position (" + std::to_string(p.x()) +
+                                 ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) +
+                                 ") of element " + std::to_string(i));
         lo = lo.cwiseMin(p);
         hi = hi.cwiseMax(p);
     }
     if (points.empty()) lo = hi = Vec3::Zero();
     origin_ = lo;
-    inv_cell_ = 1.0 / cell_size;
+    // Points spread far apart (an element flung off before the energy watch stops the
+    // run) would ask for more cells than memory holds: past a generous bound the cells
+    // grow, which only makes the 27 cells around a point hold more candidates. A
+    // packed body needs about one cell per element.
+    const double most = 64.0 * static_cast<double>(points.size()) + 4096.0;
+    const Vec3 span = hi - lo;
+    double edge = cell_size;
+    auto cells = [&](double e) {
+        return (std::floor(span.x() / e) + 1) * (std::floor(span.y() / e) + 1) *
+               (std::floor(span.z() / e) + 1);
+    };
+    while (cells(edge) > most)
+        edge *= 1.25 * std::cbrt(cells(edge) / most);
+    inv_cell_ = 1.0 / edge;
     for (int a = 0; a < 3; ++a)
-        dims_[a] = std::max(1, static_cast<int>(std::floor((hi[a] - lo[a]) * inv_cell_)) + 1);
+        dims_[a] = std::max(1, static_cast<int>(std::floor(span[a] * inv_cell_)) + 1);
     const long n_cells = static_cast<long>(dims_.x()) * dims_.y() * dims_.z();
     start_.assign(static_cast<size_t>(n_cells) + 1, 0);
     std::vector<long> cell(points.size());

@@ -11,7 +11,8 @@ namespace abrade::core {
 
 class NeighbourGrid {
   public:
-    /// Bins the points into cubic cells of edge cell_size.
+    /// Bins the points into cubic cells of edge cell_size (larger when the points
+    /// spread so far that those cells would number more than 64 per point).
     void build(std::span<const Vec3> points, double cell_size);
     /// Calls f(j) for every point j in the 27 cells around p (including those far apart).
     template <class F> void for_each_near(const Vec3& p, F&& f) const;

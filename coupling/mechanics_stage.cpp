@@ -245,6 +245,10 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
         damping->set.push_back(i);
     contacts->set_friction(false);
     const Integrator& verlet = integrator();
+    // The energy watch's tests through the settling too, every step as in the run (a
+    // step above the critical one blows up here first), on a copy: the run's books
+    // start after it.
+    mechanics::EnergyWatch guard = *watch;
     Settled r;
     for (long k = 1;; ++k) {
         const double t = static_cast<double>(k) * dt;
@@ -260,13 +264,14 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
             verlet.kick(s, &kernel_ranges());
         }
         descent_after(k);
+        try {
+            guard.check(k, t, k % 10 == 0, s, load, beams.get(), power_in());
+        } catch (const NumericalError& e) {
+            throw NumericalError(std::string("settling: ") + e.what());
+        }
         if (tear_off) tear_off();
         if (pilot_) pilot_->tick();
         if (k % p.check_interval != 0) continue;
-        for (Index i = 0; i < s.size(); ++i)
-            if (!s.x[i].allFinite() || !s.v[i].allFinite())
-                throw NumericalError("settling: non-finite state of element " + std::to_string(i) +
-                                     " at step " + std::to_string(k));
         // The workpieces' reaction against the load.
         Vec3 reaction = Vec3::Zero();
         const std::vector<double> each = contacts->plane_forces(s);
@@ -408,13 +413,17 @@ void MechanicsStage::folded_step(const Integrator& verlet,
     damping_energy_ -= dt * damping->power();
 }
 
-void MechanicsStage::after_step(long step, double t, const std::vector<unsigned char>& third) {
+double MechanicsStage::power_in() const {
     double moving = 0.0; // what the prescribed velocities put in
     for (const PrescribedVelocity& v : velocities)
         moving += v.power(s);
     if (descent) moving += descent_power_;
+    return moving;
+}
+
+void MechanicsStage::after_step(long step, double t, const std::vector<unsigned char>& third) {
     const bool energy = step % 10 == 0 || step == n_steps;
-    const double strain = watch->check(step, t, energy, s, load, beams.get(), moving);
+    const double strain = watch->check(step, t, energy, s, load, beams.get(), power_in());
     // A grain on a workpiece: its own motion apart from the third body's.
     if (energy && laws.plane) {
         double grain = 0.0, torn = 0.0, mass = 0.0;

@@ -101,6 +101,9 @@ class MechanicsStage final : public core::StateOwner {
     /// After the step and the coupling: energy watch (with the grain apart from the
     /// third body), escapes.
     void after_step(long step, double t, const std::vector<unsigned char>& third);
+    /// W put in by other means than the loads this step: prescribed velocities and
+    /// the servo's descent (the energy watch's other_power).
+    double power_in() const;
 
     mechanics::ElementState s;
     std::unique_ptr<mechanics::WearContacts> contacts;

@@ -32,3 +32,16 @@ add_test(NAME study_full
                  ${PROJECT_SOURCE_DIR}/cases/paper/wfa_bridge.toml
                  --out ${CMAKE_BINARY_DIR}/study --abrade $<TARGET_FILE:abrade>)
 set_tests_properties(study_full PROPERTIES LABELS study TIMEOUT 7200)
+# The same on the main job (the physical scene, about 20 minutes on 2 cores): the knobs
+# its heat solver and mass scaling have, the radius knob's bodies packed in the build.
+add_test(NAME study_main_job
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/study.py
+                 ${PROJECT_SOURCE_DIR}/cases/grain_coupled_wfa.toml
+                 --out ${CMAKE_BINARY_DIR}/study_main_job
+                 --bodies ${CMAKE_BINARY_DIR}/study_main_job/bodies
+                 --knobs wave,dt,interval,radius,fraction
+                 --values wave=0.02,0.01,0.005,0.0025,0.00125 --values dt=0.2,0.1,0.05,0.025
+                 --values interval=100,10,1 --values radius=3.5e-6,2.9003e-6,2.5e-6,2.25e-6
+                 --measures wear_volume_mm3,wear_height_um,contact_layer_mean_temperature_C,contact_layer_peak_temperature_C,isotherm_200C_height_um
+                 --set output.vtk=false --abrade $<TARGET_FILE:abrade>)
+set_tests_properties(study_main_job PROPERTIES LABELS study TIMEOUT 7200)

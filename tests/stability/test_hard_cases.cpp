@@ -79,6 +79,21 @@ TEST(StabilitySuite, StepAboveCriticalStopsWithDiagnosis) {
     expect_all_finite(run); // what was written before the failure
 }
 
+// 1b. The same in the physical scene's settling stage (the load ramped on with
+// damping): caught there by the energy watch, exit 3, the stage named. Before, the
+// lattice blew up between the settling's checks and the contact list's grid died of
+// std::bad_alloc.
+TEST(StabilitySuite, StepAboveCriticalWhileSettlingStopsWithDiagnosis) {
+    const CaseRun run = run_case("settle_step_above_critical");
+    EXPECT_EQ(run.r.exit_code, 3) << run.r.output;
+    for (const char* s : {"above the critical estimate", "settling: unstable integration",
+                          "fastest element", "at t = "})
+        EXPECT_NE(run.r.output.find(s), std::string::npos) << s << "\n" << run.r.output;
+    EXPECT_EQ(run.summary["status"], "numerical_failure");
+    EXPECT_NE(run.summary["error"].get<std::string>().find("settling: unstable integration"),
+              std::string::npos);
+}
+
 // 2. Stiffness contrast 1000: the step follows the stiff zone, the run ends quietly.
 TEST(StabilitySuite, StiffnessContrastOf1000StaysStable) {
     const CaseRun run = run_case("stiffness_contrast");

@@ -1,15 +1,14 @@
-// Issue 18's mass-scaling target on the main job (label study: about 9 minutes on one
-// thread, so CI leaves it out; run it with ctest --test-dir build -L study): with a
-// quarter of the case's micro density, the wear volume and the peak temperature move
-// by at most 10 %. The peak asserted is the contact layer's (the largest over the run
-// of the mean temperature of the grain's lowest element diameter), a field reading;
-// the hottest intact element's peak is printed, not asserted: it is one element's
-// race between heating and tearing off, and misses the target (measured with the
-// packing's floaters bonded and damping 0.9: wear +5.2 %, contact layer +0.6 %,
-// hottest element -11 %; a quarter of the servo's time -5.6 %, -0.1 %, +17 %;
-// docs/validation.md). Before the floaters were bonded the hottest element
-// was a rattler, which cannot tear off and heated to the melting point in every run.
-// The second test holds the servo's response time to the same bound.
+// Issue 18's mass-scaling target on the main job (label study: about 2.5 minutes with
+// the explicit heat solver, so CI leaves it out; run it with ctest --test-dir build -L
+// study): with a quarter of the case's micro density, the wear volume and the peak
+// temperature move by at most 10 %. The peak asserted is the contact layer's (the
+// largest over the run of the mean temperature of the grain's lowest element
+// diameter), a field reading; the hottest intact element's peak is printed, not
+// asserted: it is an element hanging by its last beam, one element's race between
+// heating and tearing off, and misses the target (measured 2026-12-25: wear +0.7 %,
+// contact layer -1.0 %, hottest element -24.4 %; a quarter of the servo's time -2.5 %,
+// -0.8 %, +1.5 %; docs/validation.md, "The physical scene on the explicit heat
+// solver"). The second test holds the servo's response time to the same bound.
 #include "tests/test_util.hpp"
 
 #include <gtest/gtest.h>
