@@ -4,7 +4,7 @@
 Usage: /usr/bin/python3 scripts/study.py CASE.toml --out DIR [--small]
                         [--abrade build/coupling/abrade] [--knobs dt,radius,rtol,interval,solver]
                         [--values KNOB=v1,v2,...] [--measures m1,m2,...] [--bodies DIR]
-                        [--set key=value ...]
+                        [--set key=value ...] [--plot m1,m2,...] [--replot]
 
 From the case's reference setting, one knob at a time:
   dt        run.dt_factor        0.4, 0.2, 0.1 (reference), 0.05
@@ -18,7 +18,9 @@ From the case's reference setting, one knob at a time:
 --values replaces a knob's values (the last one is the reference of its errors);
 --measures the summary.json figures compared (default: wear volume and height, peak
 temperature, isotherm); --bodies where the radius knob's packed bodies are kept
-(default: beside the case); --set a key for every run (as abrade run --set).
+(default: beside the case); --set a key for every run (as abrade run --set);
+--plot the measures whose largest error the figure draws (default: all of them);
+--replot draws DIR/study.png again from DIR/study.csv without running.
 For each run: wear volume and height, peak temperature, 200 C isotherm height, wall
 time, element-steps per second, peak memory; each measure's error is relative to
 the finest setting of that knob (the last value listed; for the solver, explicit
@@ -87,8 +89,16 @@ def main():
     ap.add_argument("--measures", default=",".join(MEASURES))
     ap.add_argument("--bodies", help="where the radius knob's bodies are kept")
     ap.add_argument("--set", action="append", default=[], metavar="key=value")
+    ap.add_argument("--plot", help="measures the figure's largest error is over")
+    ap.add_argument("--replot", action="store_true")
     a = ap.parse_args()
     a.measures = a.measures.split(",")
+    drawn = a.plot.split(",") if a.plot else a.measures
+    if a.replot:
+        with open(os.path.join(a.out, "study.csv")) as f:
+            rows = [{k: number(v) for k, v in r.items()} for r in csv.DictReader(f)]
+        plot(rows, os.path.join(a.out, "study.png"), a.case, drawn)
+        return
     given = {}
     for item in a.values:
         knob, _, vs = item.partition("=")
@@ -143,7 +153,7 @@ def main():
         w.writeheader()
         w.writerows(rows)
     write_table(rows, a)
-    plot(rows, os.path.join(a.out, "study.png"), a.case, a.measures)
+    plot(rows, os.path.join(a.out, "study.png"), a.case, drawn)
     print(os.path.join(a.out, "study.csv"))
 
 
@@ -182,7 +192,8 @@ def plot(rows, path, case, measures):
     for knob in dict.fromkeys(r["knob"] for r in rows):
         pts = [r for r in rows if r["knob"] == knob]
         xs = [r["wall_s"] for r in pts]
-        ys = [max(r["max_error"], 1e-5) for r in pts]  # the finest point has error 0
+        # the finest point has error 0
+        ys = [max(max(r[m.rsplit("_", 1)[0] + "_error"] for m in measures), 1e-5) for r in pts]
         ax.plot(xs, ys, "o-", label=f"{knob} ({pts[0]['key']})")
         for r, x, y in zip(pts, xs, ys):
             ax.annotate(f"{r['value']:g}" if not isinstance(r["value"], str) else r["value"],
