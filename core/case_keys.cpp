@@ -112,7 +112,8 @@ std::vector<KeySpec> make_keys() {
     add("material.expansion_reference", T::Real, "degC", "20.0",
         "The temperature at which the packed body is free of thermal strain.");
     add("material.melting_temperature", T::Real, "degC", "2072.0",
-        "Alumina's melting point (effect melting).");
+        "Alumina's melting point (effect melting; without it, a peak above it is warned "
+        "of on stderr and in summary.json's warnings).");
     positive(add("material.density", T::Real, "kg/m3", "3900.0",
                  "Real density (heat capacity); never the micro density of mass scaling."));
 

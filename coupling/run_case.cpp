@@ -24,6 +24,7 @@
 #include <chrono>
 #include <fcntl.h>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <sstream>
 #include <sys/resource.h>
@@ -218,6 +219,21 @@ RunResult run_case(const RunOptions& options) {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     s["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB
+    // A temperature the material cannot have, from a case without the melting effect
+    // (the paper's fixed patch, or a scene that leaves it out): said, not only stored.
+    const bool melting =
+        std::find(prep.effects.begin(), prep.effects.end(), "melting") != prep.effects.end();
+    if (s.contains("peak_temperature_C") && !melting) {
+        const double peak = s["peak_temperature_C"].get<double>();
+        const double melt = c.real("material.melting_temperature");
+        if (peak > melt) {
+            std::ostringstream os;
+            os << "peak temperature " << peak << " C is above material.melting_temperature ("
+               << melt << " C); without the effect melting no element leaves the body there";
+            s["warnings"].push_back(os.str());
+            std::cerr << "abrade: warning: " << os.str() << "\n";
+        }
+    }
     write_json_atomically(s, prep.out / "summary.json");
     return {prep.out, signal};
 }

@@ -136,6 +136,19 @@ TEST(StabilitySuite, HeatPastThePropertyTables) {
     const double in = run.summary["energy_in_J"], stored = run.summary["enthalpy_J"];
     EXPECT_NEAR(stored, in, 1e-3 * in);
     expect_all_finite(run);
+    // Past alumina's melting point without the melting effect: said on stderr and in
+    // the summary, not only stored.
+    const std::string warning = "is above material.melting_temperature (2072 C)";
+    EXPECT_NE(run.r.output.find("abrade: warning: peak temperature"), std::string::npos)
+        << run.r.output;
+    ASSERT_TRUE(run.summary.contains("warnings"));
+    EXPECT_NE(run.summary["warnings"][0].get<std::string>().find(warning), std::string::npos);
+    // Below it, nothing is said.
+    const CaseRun mild = run_case("heat_past_tables", "--set thermal.flux=2e8");
+    ASSERT_EQ(mild.r.exit_code, 0) << mild.r.output;
+    EXPECT_LT(mild.summary["peak_temperature_C"].get<double>(), 2072.0);
+    EXPECT_FALSE(mild.summary.contains("warnings"));
+    EXPECT_EQ(mild.r.output.find("warning"), std::string::npos) << mild.r.output;
 }
 
 // 5. A cascade: nearly every beam breaks; the third body keeps behaving.
