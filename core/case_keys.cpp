@@ -344,8 +344,9 @@ std::vector<KeySpec> make_keys() {
 
     // [coupling]
     range(add("coupling.interval", T::Integer, "-", "10",
-              "Mechanical steps per thermal (CVODE) interval; beam properties follow the "
-              "new temperatures after each."),
+              "Mechanical steps per thermal interval; beam properties follow the new "
+              "temperatures after each (one as long as the run is warned of: the two "
+              "exchange only at its end)."),
           1, 1e9);
 
     // [run]

@@ -145,6 +145,9 @@ RunResult run_case(const RunOptions& options) {
     // what needs the body (the sets of conditions and measures, heated regions).
     std::unique_ptr<Scene> scene;
     if (!prep.effects.empty()) scene = build_scene(c, body, prep.effects);
+    std::vector<std::string> warnings = scene ? scene->warnings : std::vector<std::string>{};
+    for (const std::string& w : warnings)
+        std::cerr << "abrade: warning: " << w << "\n";
 
     // Validation is over: from here on the results directory is written.
     fs::create_directories(prep.out);
@@ -230,10 +233,11 @@ RunResult run_case(const RunOptions& options) {
             std::ostringstream os;
             os << "peak temperature " << peak << " C is above material.melting_temperature ("
                << melt << " C); without the effect melting no element leaves the body there";
-            s["warnings"].push_back(os.str());
+            warnings.push_back(os.str());
             std::cerr << "abrade: warning: " << os.str() << "\n";
         }
     }
+    if (!warnings.empty()) s["warnings"] = warnings;
     write_json_atomically(s, prep.out / "summary.json");
     return {prep.out, signal};
 }

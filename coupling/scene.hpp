@@ -66,6 +66,9 @@ struct Scene {
     std::string restarted_from, checkpoint;
     long restart_step = 0;
     double setup_s = 0.0, loop_s = 0.0;
+    /// What the setup found questionable but legal (said on stderr, kept in
+    /// summary.json's warnings).
+    std::vector<std::string> warnings;
     SceneOutput output;
 };
 

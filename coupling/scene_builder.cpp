@@ -188,6 +188,10 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
                                  : std::span<const unsigned char>(none));
     }
     if (s.heat && s.mech) s.heat->enable_peak_tracking();
+    if (s.heat && s.mech && s.interval >= s.n_steps)
+        s.warnings.push_back("coupling.interval (" + std::to_string(s.interval) +
+                             " steps) is not shorter than the run (" + std::to_string(s.n_steps) +
+                             " steps): the heat and the mechanics exchange only at its end");
     if (!c.names("measure").empty()) {
         s.measures.emplace(c, body, s.mech.has_value(), s.heat.has_value(),
                            s.mech ? s.mech->beams.get() : nullptr);

@@ -204,6 +204,18 @@ TEST(StabilitySuite, CoarsestCouplingIntervalKeepsTheHeatBalance) {
     EXPECT_GE(run.summary["steps"].get<long>(), 5000) << "several intervals";
     EXPECT_LT(run.summary["thermal_energy_balance_error"].get<double>(), 1e-3);
     expect_all_finite(run);
+    EXPECT_FALSE(run.summary.contains("warnings"));
+    // An interval as long as the run: legal, but the two fields meet only at its end,
+    // which the run says.
+    const long steps = run.summary["steps"].get<long>();
+    const CaseRun once =
+        run_case("coarse_coupling", "--set coupling.interval=" + std::to_string(steps));
+    ASSERT_EQ(once.r.exit_code, 0) << once.r.output;
+    const std::string said =
+        "coupling.interval (" + std::to_string(steps) + " steps) is not shorter than the run";
+    EXPECT_NE(once.r.output.find("abrade: warning: " + said), std::string::npos) << once.r.output;
+    ASSERT_TRUE(once.summary.contains("warnings"));
+    EXPECT_NE(once.summary["warnings"][0].get<std::string>().find(said), std::string::npos);
 }
 
 // 9. CVODE out of steps: exit 3 with its diagnosis and the time.
