@@ -352,7 +352,9 @@ std::vector<KeySpec> make_keys() {
     // [run]
     range(add("run.t_end", T::Real, "s", "0.0", "Simulated time."), 0, kBig);
     positive(add("run.output_interval", T::Real, "s", "5e-5",
-                 "Interval of series.csv rows and VTK steps."));
+                 "Interval of series.csv rows, VTK steps and results.h5 outputs (a run "
+                 "whose outputs would not fit on the disk is refused before it starts; one "
+                 "below the time step is warned of: an output every step)."));
     positive(
         add("run.dt", T::Real, "s", "", "Mechanical time step (default: dt_factor x dt_crit)."));
     positive(add("run.dt_factor", T::Real, "-", "0.1",

@@ -312,7 +312,11 @@ void HeatStage::add_row(std::vector<double>& row, const core::Body& body,
 void HeatStage::add_measures(nlohmann::json& m, const core::Body& body,
                              const std::vector<unsigned char>* broken) const {
     const auto& temp = temperatures();
-    m["peak_temperature_C"] = peak_ - kZeroCelsius;
+    // With the peaks tracked every coupling interval (a scene with mechanics) the peak is
+    // theirs: the outputs' readings alone miss what happens between two (the main job
+    // with one output at its end read 1,866 C where its intervals read 2,072 C).
+    const double peak = past_tables_.empty() ? peak_ : std::max({peak_, peak_grain_, peak_third_});
+    m["peak_temperature_C"] = peak - kZeroCelsius;
     m["isotherm_200C_height_um"] = 1e6 * isotherm_height(body, temp, 200.0 + kZeroCelsius, broken);
     m["thermal_wall_s"] = wall_s_;
     m["thermal_solver"] = solver_name();

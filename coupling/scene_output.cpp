@@ -27,6 +27,17 @@ void SceneOutput::write(long step, double t, double dt, const std::vector<double
     if (results_) results_->write_step(step, t, dt, fields, positions);
 }
 
+double SceneOutput::bytes_per_output(const core::Body& body, bool vtk, bool h5) const {
+    const auto elements = static_cast<double>(body.elements.size());
+    const auto beams = static_cast<double>(body.beams.size());
+    double one = 3 * sizeof(double) * elements; // the positions
+    for (const core::Field& f : fields.all()) {
+        const double count = f.where == core::FieldLocation::Element ? elements : beams;
+        one += count * f.components * (f.real ? sizeof(double) : sizeof(unsigned char));
+    }
+    return one * ((h5 ? 1 : 0) + (vtk ? 1 : 0));
+}
+
 void SceneOutput::write_series() {
     if (results_) results_->write_series(series);
 }

@@ -31,6 +31,10 @@ class SceneOutput final : public core::StateOwner {
     /// The series into results.h5 (at the end, and when a run fails).
     void write_series();
     bool writes_fields() const { return vtk_.has_value() || results_.has_value(); }
+    /// What one output of the published fields takes on disk, estimated before the
+    /// files are open: results.h5's datasets as stored, and vtk/ as much again (its LZ4
+    /// only makes it smaller).
+    double bytes_per_output(const core::Body& body, bool vtk, bool h5) const;
 
     std::string state_group() const override { return "output"; }
     void save(core::StateWriter& out) const override;

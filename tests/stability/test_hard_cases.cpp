@@ -162,6 +162,26 @@ TEST(StabilitySuite, CascadeOfBreakingBeams) {
     expect_all_finite(run);
 }
 
+// 5b. Outputs the disk cannot hold: refused before any work (exit 2, the key named,
+// nothing written), where a run would fill the disk and fail there. 1e8 outputs of
+// a 290-element cap are terabytes on any disk. An output interval below the step is
+// legal, and said.
+TEST(StabilitySuite, OutputsTheDiskCannotHoldAreRefusedBeforeTheRun) {
+    const CaseRun huge = run_case("cascade", "--set run.t_end=1e3 --set run.output_interval=1e-5");
+    EXPECT_EQ(huge.r.exit_code, 2) << huge.r.output;
+    for (const char* s : {"run.output_interval", "outputs of the fields would take about",
+                          "GB free under", "output.results_h5 = false"})
+        EXPECT_NE(huge.r.output.find(s), std::string::npos) << s << "\n" << huge.r.output;
+    EXPECT_FALSE(fs::exists(huge.dir / "summary.json"));
+    const CaseRun often = run_case("cascade", "--set run.t_end=2e-5 --set run.output_interval=1e-7 "
+                                              "--set output.vtk=false");
+    ASSERT_EQ(often.r.exit_code, 0) << often.r.output;
+    const std::string said = "is below the time step";
+    EXPECT_NE(often.r.output.find(said), std::string::npos) << often.r.output;
+    ASSERT_TRUE(often.summary.contains("warnings"));
+    EXPECT_NE(often.summary["warnings"][0].get<std::string>().find(said), std::string::npos);
+}
+
 // 6. Elements that fly off leave cleanly and are counted; the energy they carry
 // away came from the packing's overlaps (restitution 1), not from nowhere.
 TEST(StabilitySuite, ElementsThatFlyOffLeaveCleanly) {
