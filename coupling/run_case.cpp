@@ -150,6 +150,35 @@ void check_output_budget(const core::CaseFile& c, const Scene& s, const core::Bo
     c.fail("run.output_interval", os.str());
 }
 
+// What a finished run's figures say about its case: legal, but past what the material
+// or the heat's books allow. Said on stderr and in summary.json, not only stored.
+std::vector<std::string> result_warnings(const nlohmann::json& s, const core::CaseFile& c,
+                                         const std::vector<std::string>& effects) {
+    std::vector<std::string> out;
+    // A temperature the material cannot have, from a case without the melting effect
+    // (the paper's fixed patch, or a scene that leaves it out).
+    const bool melting = std::find(effects.begin(), effects.end(), "melting") != effects.end();
+    const double melt = c.real("material.melting_temperature");
+    if (!melting && s.contains("peak_temperature_C") && s["peak_temperature_C"] > melt) {
+        std::ostringstream os;
+        os << "peak temperature " << s["peak_temperature_C"].get<double>()
+           << " C is above material.melting_temperature (" << melt
+           << " C); without the effect melting no element leaves the body there";
+        out.push_back(os.str());
+    }
+    // Books that do not close: a solver held too loosely (thermal.rtol, thermal.atol).
+    if (s.contains("thermal_energy_balance_error") && s["thermal_energy_balance_error"] > 1e-2) {
+        const double error = s["thermal_energy_balance_error"].get<double>();
+        std::ostringstream os;
+        os << "thermal_energy_balance_error " << error << ": the heat's books close only within "
+           << 100 * error
+           << " % (the shipped cases within 2e-4); tighten thermal.rtol and thermal.atol, or "
+              "use thermal.solver = \"explicit\"";
+        out.push_back(os.str());
+    }
+    return out;
+}
+
 } // namespace
 
 RunResult run_case(const RunOptions& options) {
@@ -261,20 +290,9 @@ RunResult run_case(const RunOptions& options) {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     s["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0; // ru_maxrss is in KiB
-    // A temperature the material cannot have, from a case without the melting effect
-    // (the paper's fixed patch, or a scene that leaves it out): said, not only stored.
-    const bool melting =
-        std::find(prep.effects.begin(), prep.effects.end(), "melting") != prep.effects.end();
-    if (s.contains("peak_temperature_C") && !melting) {
-        const double peak = s["peak_temperature_C"].get<double>();
-        const double melt = c.real("material.melting_temperature");
-        if (peak > melt) {
-            std::ostringstream os;
-            os << "peak temperature " << peak << " C is above material.melting_temperature ("
-               << melt << " C); without the effect melting no element leaves the body there";
-            warnings.push_back(os.str());
-            std::cerr << "abrade: warning: " << os.str() << "\n";
-        }
+    for (std::string& w : result_warnings(s, c, prep.effects)) {
+        std::cerr << "abrade: warning: " << w << "\n";
+        warnings.push_back(std::move(w));
     }
     if (!warnings.empty()) s["warnings"] = warnings;
     write_json_atomically(s, prep.out / "summary.json");

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace abrade::test;
@@ -149,6 +150,18 @@ TEST(StabilitySuite, HeatPastThePropertyTables) {
     EXPECT_LT(mild.summary["peak_temperature_C"].get<double>(), 2072.0);
     EXPECT_FALSE(mild.summary.contains("warnings"));
     EXPECT_EQ(mild.r.output.find("warning"), std::string::npos) << mild.r.output;
+    // The same with CVODE held far too loosely (an absolute tolerance of 1000 K): the
+    // books no longer close, and the run says so.
+    const CaseRun loose = run_case("heat_past_tables", "--set thermal.flux=2e8 "
+                                                       "--set thermal.atol=1000");
+    ASSERT_EQ(loose.r.exit_code, 0) << loose.r.output;
+    EXPECT_GT(loose.summary["thermal_energy_balance_error"].get<double>(), 1e-2);
+    const std::string books = "the heat's books close only within";
+    EXPECT_NE(loose.r.output.find(books), std::string::npos) << loose.r.output;
+    const auto& said = loose.summary["warnings"];
+    EXPECT_TRUE(std::any_of(said.begin(), said.end(), [&](const json& w) {
+        return w.get<std::string>().find(books) != std::string::npos;
+    })) << said;
 }
 
 // 5. A cascade: nearly every beam breaks; the third body keeps behaving.
