@@ -263,6 +263,7 @@ RunResult run_case(const RunOptions& options) {
     } catch (const NumericalError& e) {
         // What was written stays; the summary says why the run stopped.
         s["status"] = "numerical_failure";
+        if (!warnings.empty()) s["warnings"] = warnings; // the setup's, which may say why
         s["error"] = e.what();
         s["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         write_json_atomically(s, prep.out / "summary.json");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 namespace abrade::coupling {
 
@@ -125,6 +126,28 @@ void publish(Scene& s) {
     s.output.series = core::SeriesTable(std::move(cols));
 }
 
+// A pair contact far stiffer than the beams: a compressed pair whose beam breaks hands
+// its compression to the contact, whose elastic energy is then that many times the
+// beam's, from nowhere (a cap at contact.stiffness 1e10 N/m, 3,000 times its beams,
+// was stopped by the energy watch at any time step).
+void stiffness_warning(Scene& s) {
+    const MechanicsStage& m = *s.mech;
+    if (!m.beams || m.beams->size() == 0 || !m.laws.pairs) return;
+    std::vector<double> axial(static_cast<size_t>(m.beams->size()));
+    for (Index k = 0; k < m.beams->size(); ++k)
+        axial[static_cast<size_t>(k)] = m.beams->stiffness(k).axial;
+    const auto mid = axial.begin() + static_cast<std::ptrdiff_t>(axial.size() / 2);
+    std::nth_element(axial.begin(), mid, axial.end());
+    if (m.contact.stiffness <= 10.0 * *mid) return;
+    std::ostringstream os;
+    os.precision(3);
+    os << "contact.stiffness " << m.contact.stiffness << " N/m is " << m.contact.stiffness / *mid
+       << " times the beams' median axial stiffness (" << *mid
+       << " N/m): a compressed pair whose beam breaks gets that many times its elastic energy "
+          "(the energy watch may stop the run)";
+    s.warnings.push_back(os.str());
+}
+
 } // namespace
 
 std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
@@ -188,6 +211,7 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
                                  : std::span<const unsigned char>(none));
     }
     if (s.heat && s.mech) s.heat->enable_peak_tracking();
+    if (s.mech) stiffness_warning(s);
     if (s.heat && s.mech && s.interval >= s.n_steps)
         s.warnings.push_back("coupling.interval (" + std::to_string(s.interval) +
                              " steps) is not shorter than the run (" + std::to_string(s.n_steps) +

@@ -195,6 +195,19 @@ TEST(StabilitySuite, OutputsTheDiskCannotHoldAreRefusedBeforeTheRun) {
     EXPECT_NE(often.summary["warnings"][0].get<std::string>().find(said), std::string::npos);
 }
 
+// 5c. Pair contacts 2,600 times stiffer than the beams: a compressed pair whose beam
+// breaks hands its compression to the contact and gains that much elastic energy,
+// which the energy watch stops at any time step. The setup says why beforehand.
+TEST(StabilitySuite, ContactsFarStifferThanTheBeamsAreWarnedOf) {
+    const CaseRun stiff = run_case("cascade", "--set contact.stiffness=1e10");
+    const std::string said = "contact.stiffness 1e+10 N/m is";
+    EXPECT_NE(stiff.r.output.find("abrade: warning: " + said), std::string::npos) << stiff.r.output;
+    ASSERT_TRUE(stiff.summary.contains("warnings")) << stiff.summary.dump();
+    EXPECT_NE(stiff.summary["warnings"][0].get<std::string>().find(said), std::string::npos);
+    const CaseRun usual = run_case("cascade");
+    EXPECT_EQ(usual.r.output.find("contact.stiffness"), std::string::npos) << usual.r.output;
+}
+
 // 6. Elements that fly off leave cleanly and are counted; the energy they carry
 // away came from the packing's overlaps (restitution 1), not from nowhere.
 TEST(StabilitySuite, ElementsThatFlyOffLeaveCleanly) {
