@@ -212,6 +212,8 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
     }
     if (s.heat && s.mech) s.heat->enable_peak_tracking();
     if (s.mech) stiffness_warning(s);
+    if (s.mech && s.beam_temperature.expands())
+        s.mech->watch->set_unbooked("the beams' thermal expansion");
     if (s.heat && s.mech && s.interval >= s.n_steps)
         s.warnings.push_back("coupling.interval (" + std::to_string(s.interval) +
                              " steps) is not shorter than the run (" + std::to_string(s.n_steps) +

@@ -78,6 +78,8 @@ double EnergyWatch::check(long step, double t, bool check_energy, const ElementS
            << " J) at t = " << t << " s (step " << step << ", dt " << dt_
            << " s, critical estimate " << crit_.dt << " s); fastest element " << worst << " at ("
            << s.x[worst].transpose() << ") m";
+        if (!unbooked_.empty())
+            os << " (or " << unbooked_ << ", whose energy the watch does not book)";
         throw NumericalError(os.str());
     }
     return strain;

@@ -8,6 +8,7 @@
 #include "mechanics/cohesive_beams.hpp"
 #include "mechanics/time_step.hpp"
 
+#include <string>
 #include <utility>
 
 namespace abrade::mechanics {
@@ -18,6 +19,9 @@ class EnergyWatch final : public core::StateOwner {
     /// (the mean element radius) for the floor of the runaway test.
     EnergyWatch(double total_load, double length, double dt, CriticalStep critical)
         : total_load_(total_load), length_(length), dt_(dt), crit_(critical) {}
+    /// What else changes the elastic energy without the watch booking it (for example
+    /// "the beams' thermal expansion"): named in its diagnosis, which it may trip.
+    void set_unbooked(std::string what) { unbooked_ = std::move(what); }
     /// Elastic energy the contacts hold at the start (a packing's overlaps).
     void set_stored_at_start(double e) { stored0_ = e; }
     double stored_at_start() const { return stored0_; }
@@ -54,6 +58,7 @@ class EnergyWatch final : public core::StateOwner {
     double work_ = 0.0, last_energy_ = kInf, stored0_ = 0.0, ke_ratio_max_ = 0.0;
     double grain_ratio_max_ = 0.0, internal_ratio_max_ = 0.0, third_ke_max_ = 0.0;
     double grain_window_ = 0.0, internal_window_ = 0.0;
+    std::string unbooked_;
 };
 
 } // namespace abrade::mechanics

@@ -95,6 +95,26 @@ TEST(StabilitySuite, StepAboveCriticalWhileSettlingStopsWithDiagnosis) {
               std::string::npos);
 }
 
+// 1c. Energy the watch does not book: an expansion coefficient of 1e-2 /K (a thermal
+// strain of order one) raises the beams' energy past 100x the load's work. The
+// diagnosis names the expansion beside the integration.
+TEST(StabilitySuite, EnergyFromThermalExpansionIsNamedInTheDiagnosis) {
+    const fs::path dir = temp_dir("stab_expansion");
+    const auto r = run_abrade(
+        "run " + (source_dir() / "cases/study/small_coupled.toml").string() + " -q -o " +
+        dir.string() +
+        " --set 'effects.list=[\"beams\", \"failure\", \"plane_contact\", \"friction\", "
+        "\"pair_contact\", \"adhesion\", \"load\", \"conduction\", \"convection\", "
+        "\"flux\", \"thermal_expansion\"]' --set 'material.expansion_coefficients=[1e-2, "
+        "1e-2, 1e-2, 1e-2, 1e-2, 1e-2]'");
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("unstable integration"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(or the beams' thermal expansion, whose energy the watch does not "
+                            "book)"),
+              std::string::npos)
+        << r.output;
+}
+
 // 2. Stiffness contrast 1000: the step follows the stiff zone, the run ends quietly.
 TEST(StabilitySuite, StiffnessContrastOf1000StaysStable) {
     const CaseRun run = run_case("stiffness_contrast");
