@@ -239,8 +239,9 @@ std::vector<KeySpec> make_keys() {
 
     // [contact]
     positive(add("contact.stiffness", T::Real, "N/m", "1e6",
-                 "kappa of every contact law (over ten times the beams' median axial stiffness "
-                 "is warned of: a pair whose compressed beam breaks gains that much energy)."));
+                 "kappa of every contact law (with failure, over ten times the beams' median axial "
+                 "stiffness is warned of: a pair whose compressed beam breaks gains that much "
+                 "energy)."));
     range(add("contact.restitution", T::Real, "-", "0.8", "Coefficient of restitution."), 0.01, 1);
     range(add("contact.friction", T::Real, "-", "0.7", "mu_mu, element on the workpiece."), 0, 10);
     range(add("contact.friction_third_body", T::Real, "-", "0.05",

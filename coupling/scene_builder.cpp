@@ -126,10 +126,10 @@ void publish(Scene& s) {
     s.output.series = core::SeriesTable(std::move(cols));
 }
 
-// A pair contact far stiffer than the beams: a compressed pair whose beam breaks hands
-// its compression to the contact, whose elastic energy is then that many times the
-// beam's, from nowhere (a cap at contact.stiffness 1e10 N/m, 3,000 times its beams,
-// was stopped by the energy watch at any time step).
+// With failure, a pair contact far stiffer than the beams: a compressed pair whose beam breaks
+// hands its compression to the contact, whose elastic energy is then that many times the beam's,
+// from nowhere (a cap at contact.stiffness 1e10 N/m, 3,000 times its beams, was stopped by the
+// energy watch at any time step).
 void stiffness_warning(Scene& s) {
     const MechanicsStage& m = *s.mech;
     if (!m.beams || m.beams->size() == 0 || !m.laws.pairs) return;
@@ -211,7 +211,7 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
                                  : std::span<const unsigned char>(none));
     }
     if (s.heat && s.mech) s.heat->enable_peak_tracking();
-    if (s.mech) stiffness_warning(s);
+    if (s.mech && s.failure) stiffness_warning(s);
     if (s.mech && s.beam_temperature.expands())
         s.mech->watch->set_unbooked("the beams' thermal expansion");
     if (s.heat && s.mech && s.interval >= s.n_steps)
