@@ -118,19 +118,12 @@ namespace {
 
 // The outputs a run will write against the disk they go to: refused before any work
 // when they cannot fit (a run that fills the disk takes the machine's other work with
-// it: the main job with an output every step asked for about 60 GB), warned of when
-// the output interval is below the step (an output every step).
+// it: the main job with an output every six steps asked for about 22 GB).
 void check_output_budget(const core::CaseFile& c, const Scene& s, const core::Body& body,
-                         const fs::path& out, std::vector<std::string>& warnings) {
+                         const fs::path& out) {
     const double dt_out = c.real("run.output_interval");
     const double steps = static_cast<double>(s.n_steps);
     const double outputs = std::min(steps, std::floor(c.real("run.t_end") / dt_out)) + 2;
-    if (s.mech && dt_out < s.dt) {
-        std::ostringstream os;
-        os << "run.output_interval (" << dt_out << " s) is below the time step (" << s.dt
-           << " s): an output every step, " << s.n_steps << " of them";
-        warnings.push_back(os.str());
-    }
     const bool vtk = c.boolean("output.vtk"), h5 = c.boolean("output.results_h5");
     const double bytes = outputs * s.output.bytes_per_output(body, vtk, h5);
     fs::path where = fs::absolute(out);
@@ -213,7 +206,7 @@ RunResult run_case(const RunOptions& options) {
     std::unique_ptr<Scene> scene;
     if (!prep.effects.empty()) scene = build_scene(c, body, prep.effects);
     std::vector<std::string> warnings = scene ? scene->warnings : std::vector<std::string>{};
-    if (scene) check_output_budget(c, *scene, body, prep.out, warnings);
+    if (scene) check_output_budget(c, *scene, body, prep.out);
     for (const std::string& w : warnings)
         std::cerr << "abrade: warning: " << w << "\n";
 

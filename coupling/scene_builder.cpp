@@ -218,6 +218,12 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
         s.warnings.push_back("coupling.interval (" + std::to_string(s.interval) +
                              " steps) is not shorter than the run (" + std::to_string(s.n_steps) +
                              " steps): the heat and the mechanics exchange only at its end");
+    if (const double dt_out = c.real("run.output_interval"); s.mech && dt_out < s.dt) {
+        std::ostringstream os;
+        os << "run.output_interval (" << dt_out << " s) is below the time step (" << s.dt
+           << " s): an output every step, " << s.n_steps << " of them";
+        s.warnings.push_back(os.str());
+    }
     if (!c.names("measure").empty()) {
         s.measures.emplace(c, body, s.mech.has_value(), s.heat.has_value(),
                            s.mech ? s.mech->beams.get() : nullptr);
