@@ -3,6 +3,7 @@
 // [condition.NAME], [measure.NAME], [plane.NAME], [damping], [initial]) are listed in
 // case_keys_scene.cpp, the rest in case_keys.cpp.
 #include "core/case_keys.hpp"
+#include "core/types.hpp"
 
 namespace abrade::core {
 
@@ -19,6 +20,10 @@ struct KeyTable {
         s.unit = std::move(unit);
         s.default_value = std::move(def);
         s.doc = std::move(doc);
+        if (s.unit == "degC") { // no temperature below absolute zero
+            s.min = -kZeroCelsius;
+            s.min_exclusive = true;
+        }
         return keys.emplace_back(std::move(s));
     }
 };

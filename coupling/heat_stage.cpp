@@ -246,6 +246,11 @@ void HeatStage::track_peaks(const std::vector<unsigned char>& third,
     }
 }
 
+double HeatStage::explicit_step() const {
+    return explicit_ ? explicit_fraction_ * network_->explicit_limit(start_temperatures().data())
+                     : 0.0;
+}
+
 bool HeatStage::friction_heating() const {
     return network_->source<thermal::FrictionHeating>() != nullptr;
 }

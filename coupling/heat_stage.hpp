@@ -68,6 +68,9 @@ class HeatStage final : public core::StateOwner {
     /// Effect friction_heating: the friction's work per element (J) over the interval
     /// that ends at t, before advance(t) takes the temperatures over it.
     bool friction_heating() const;
+    /// The explicit solver's step at the start temperatures (its fraction of the
+    /// stability limit; s), 0 with CVODE.
+    double explicit_step() const;
     void set_friction_work(const std::vector<double>& work, double t);
     /// Effect interface_limit: no touching element is heated past this (K), the
     /// workpiece's melting point; set before the run.

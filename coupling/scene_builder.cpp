@@ -126,6 +126,24 @@ void publish(Scene& s) {
     s.output.series = core::SeriesTable(std::move(cols));
 }
 
+// The explicit heat solver steps at a fraction of the network's stability limit: a stiff
+// network (a large convection_h, tiny elements) makes it take that many steps in each
+// interval, where CVODE's implicit steps would not (a convection_h of 1e12 in the main job
+// ran 0.02 ms for minutes without a word).
+void explicit_cost_warning(Scene& s) {
+    const double step = s.heat->explicit_step();
+    const double span = s.mech ? static_cast<double>(s.interval) * s.dt : s.dt;
+    if (step <= 0.0 || span <= 100.0 * step) return;
+    std::ostringstream os;
+    os.precision(3);
+    os << "thermal.solver = \"explicit\": its stable step at the start is " << step
+       << " s, so each heat interval of " << span << " s takes about "
+       << static_cast<long>(std::ceil(span / step))
+       << " steps (a stiff network: large thermal.convection_h or conductances, tiny "
+          "elements); thermal.solver = \"cvode\" steps past the limit";
+    s.warnings.push_back(os.str());
+}
+
 // With failure, a pair contact far stiffer than the beams: a compressed pair whose beam breaks
 // hands its compression to the contact, whose elastic energy is then that many times the beam's,
 // from nowhere (a cap at contact.stiffness 1e10 N/m, 3,000 times its beams, was stopped by the
@@ -218,6 +236,7 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
         s.warnings.push_back("coupling.interval (" + std::to_string(s.interval) +
                              " steps) is not shorter than the run (" + std::to_string(s.n_steps) +
                              " steps): the heat and the mechanics exchange only at its end");
+    if (s.heat) explicit_cost_warning(s);
     if (const double dt_out = c.real("run.output_interval"); s.mech && dt_out < s.dt) {
         std::ostringstream os;
         os << "run.output_interval (" << dt_out << " s) is below the time step (" << s.dt

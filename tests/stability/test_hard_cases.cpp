@@ -133,7 +133,8 @@ TEST(StabilitySuite, StiffnessContrastOf1000StaysStable) {
 }
 
 // 3. Tiny elements, a very stiff heat system: CVODE converges with steps far above
-// the explicit limit, its cost is reported, the energy balance holds.
+// the explicit limit, its cost is reported, the energy balance holds; the explicit
+// solver on it is warned of.
 TEST(StabilitySuite, TinyElementsStiffThermalConverges) {
     const CaseRun run = run_case("tiny_elements_thermal");
     ASSERT_EQ(run.r.exit_code, 0) << run.r.output;
@@ -146,6 +147,19 @@ TEST(StabilitySuite, TinyElementsStiffThermalConverges) {
     const double in = run.summary["energy_in_J"], stored = run.summary["enthalpy_J"];
     EXPECT_NEAR(stored, in, 1e-3 * in);
     expect_all_finite(run);
+    EXPECT_FALSE(run.summary.contains("warnings")) << run.summary["warnings"];
+    // The explicit solver on it (a tenth of the time: one interval) takes some 19,000
+    // steps an interval: it runs, its books close, and the run says what it costs.
+    const CaseRun slow = run_case("tiny_elements_thermal", "--set thermal.solver=explicit "
+                                                           "--set run.t_end=0.1ms");
+    ASSERT_EQ(slow.r.exit_code, 0) << slow.r.output;
+    const std::string said = "steps (a stiff network";
+    EXPECT_NE(slow.r.output.find(said), std::string::npos) << slow.r.output;
+    ASSERT_TRUE(slow.summary.contains("warnings"));
+    EXPECT_NE(slow.summary["warnings"][0].get<std::string>().find(said), std::string::npos);
+    const double slow_in = slow.summary["energy_in_J"];
+    EXPECT_NEAR(slow.summary["enthalpy_J"].get<double>(), slow_in, 1e-9 * slow_in);
+    expect_all_finite(slow);
 }
 
 // 4. Heat past the property tables (last point 650 C): held constant outside, the run
