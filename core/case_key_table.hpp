@@ -3,11 +3,13 @@
 // [condition.NAME], [measure.NAME], [plane.NAME], [damping], [initial]) are listed in
 // case_keys_scene.cpp, the rest in case_keys.cpp.
 #include "core/case_keys.hpp"
-#include "core/types.hpp"
 
 namespace abrade::core {
 
 inline constexpr double kBigKey = 1e308;
+/// Absolute zero in degC (core/types.hpp's kZeroCelsius; not included: the case
+/// reader's fuzzer builds without Eigen).
+inline constexpr double kAbsoluteZeroC = -273.15;
 
 struct KeyTable {
     std::vector<KeySpec> keys;
@@ -21,7 +23,7 @@ struct KeyTable {
         s.default_value = std::move(def);
         s.doc = std::move(doc);
         if (s.unit == "degC") { // no temperature below absolute zero
-            s.min = -kZeroCelsius;
+            s.min = kAbsoluteZeroC;
             s.min_exclusive = true;
         }
         return keys.emplace_back(std::move(s));
