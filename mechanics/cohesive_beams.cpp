@@ -1,8 +1,8 @@
 #include "mechanics/cohesive_beams.hpp"
 
 #include "mechanics/beam_kernel_avx2.hpp"
+#include "mechanics/stress_envelope.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <omp.h>
 
 #include <algorithm>
@@ -92,38 +92,6 @@ inline double axial_coulomb_mohr(const Kinematics& k, double rb, double inverse_
     const double tau = shear / c.area + std::abs(k.torsion) * rb / c.polar;
     return mohr_envelope(s, tau, inverse_ratio);
 }
-/// Coulomb-Mohr's sigma_1 - sigma_3 / m of a stress tensor (xx, yy, zz, yz, xz, xy).
-inline double coulomb_mohr_of(const std::array<double, 6>& t, double inverse_ratio) {
-    Eigen::Matrix3d m;
-    m << t[0], t[5], t[4], t[5], t[1], t[3], t[4], t[3], t[2];
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(m, Eigen::EigenvaluesOnly);
-    const Vec3 p = eig.eigenvalues(); // increasing: sigma_3, sigma_2, sigma_1
-    return p[2] - inverse_ratio * p[0];
-}
-
-/// Gershgorin's discs hold sigma_1 <= max(a_ii + sum |a_ij|) = hi and sigma_3 >=
-/// min(a_ii - sum |a_ij|) = lo.
-inline std::pair<double, double> gershgorin(const std::array<double, 6>& t) {
-    const double rx = std::abs(t[5]) + std::abs(t[4]), ry = std::abs(t[5]) + std::abs(t[3]),
-                 rz = std::abs(t[4]) + std::abs(t[3]);
-    return {std::max({t[0] + rx, t[1] + ry, t[2] + rz}),
-            std::min({t[0] - rx, t[1] - ry, t[2] - rz})};
-}
-
-/// An upper bound of the same, without the eigenvalues.
-inline double coulomb_mohr_bound(const std::array<double, 6>& t, double inverse_ratio) {
-    const auto [hi, lo] = gershgorin(t);
-    return hi - inverse_ratio * lo;
-}
-
-/// The same bound for any sigma_t / sigma_c in [0, largest]: -r lo is largest at r = 0
-/// where lo >= 0 and at the largest r where lo < 0.
-inline double coulomb_mohr_bound_any(const std::array<double, 6>& t, double largest) {
-    const auto [hi, lo] = gershgorin(t);
-    return hi - largest * std::min(lo, 0.0);
-}
-
 /// The stress a beam's strength is compared with, by the criterion.
 inline double equivalent(FailureCriterion c, double inverse_ratio, const Kinematics& m, double rb) {
     switch (c) {
@@ -276,7 +244,9 @@ void CohesiveBeams::set_element_stress_criterion(double compressive_ratio,
     element_stress_.assign(element_volume_.size(), Sym3{});
     element_eq_.assign(element_volume_.size(), 0.0);
     neighbourhood_stress_.assign(element_volume_.size(), Sym3{});
-    if (rings_ > 1) ring_scratch_.assign(element_volume_.size(), Sym3{});
+    weighted_[0].assign(element_volume_.size(), Sym3{});
+    if (rings_ > 1) weighted_[1].assign(element_volume_.size(), Sym3{});
+    intact_version_ = -1;
     set_failure_criterion(FailureCriterion::ElementStress, compressive_ratio);
 }
 
@@ -286,18 +256,22 @@ void CohesiveBeams::set_ratio_per_beam(double least) {
     if (!(least >= 1.0))
         throw std::invalid_argument("the compressive strength ratio must be at least 1");
     inverse_ratio_beam_.assign(hot_.size(), inverse_ratio_);
-    // The elements' bound screens with the largest sigma_t / sigma_c a beam may take.
+    // The largest sigma_t / sigma_c a beam may take (each element's screening bound
+    // takes its own beams' largest).
     inverse_ratio_ = std::max(inverse_ratio_, 1.0 / least);
 }
 
 void CohesiveBeams::element_stresses(const ElementState& s) {
     const auto n = static_cast<Index>(element_volume_.size());
+    if (intact_version_ != broken_version_) list_intact();
 #pragma omp parallel for schedule(static)
     for (Index e = 0; e < n; ++e) {
         Sym3 t{};
         // Each element sums its own beams in increasing index: thread-count independent.
-        for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
-            const Index k = inc_.beam[p];
+        // Only the intact: a broken beam's load is zero (clear), and a sum that starts
+        // at +0 is the same with its +-0 terms or without them.
+        for (Index q = intact_offset_[e]; q < intact_offset_[e + 1]; ++q) {
+            const Index k = intact_[q].beam;
             const Vec3 d = s.x[j_[k]] - s.x[i_[k]];
             const Vec3 f = -load_[k].fj; // tension: the beam pulls j back, -F_j along d
             t[0] += f.x() * d.x();
@@ -311,44 +285,71 @@ void CohesiveBeams::element_stresses(const ElementState& s) {
         for (double& c : t)
             c *= w;
         element_stress_[e] = t;
+        for (size_t c = 0; c < 6; ++c)
+            weighted_[0][e][c] = element_volume_[e] * t[c];
     }
     // The stress of its neighbourhood: its own and its bonded neighbours' virials,
     // weighted by volume (one element's virial swings with the force chains through
     // it; measured: docs/validation.md), once per ring, each ring from the last.
-    // Rings alternate between the scratch and neighbourhood_stress_, the last
-    // writing the latter.
-    const auto out = [&](int q) -> std::vector<Sym3>& {
-        return (rings_ - 1 - q) % 2 == 0 ? neighbourhood_stress_ : ring_scratch_;
-    };
     for (int r = 0; r < rings_; ++r)
-        neighbourhood_mean(r == 0 ? element_stress_ : out(r - 1), out(r), r + 1 == rings_);
+        neighbourhood_mean(r);
 }
 
-void CohesiveBeams::neighbourhood_mean(const std::vector<Sym3>& from, std::vector<Sym3>& to,
-                                       bool last) {
+void CohesiveBeams::list_intact() {
     const auto n = static_cast<Index>(element_volume_.size());
-    const bool per_beam = !inverse_ratio_beam_.empty();
-#pragma omp parallel for schedule(static)
+    intact_offset_.assign(static_cast<size_t>(n) + 1, 0);
+    intact_.clear();
+    neighbourhood_volume_.resize(static_cast<size_t>(n));
     for (Index e = 0; e < n; ++e) {
-        Sym3 t{};
-        double v = element_volume_[e];
-        for (size_t c = 0; c < 6; ++c)
-            t[c] = v * from[e][c];
+        double v = element_volume_[e]; // summed as the rings summed it, in this order
         for (Index p = inc_.offset[e]; p < inc_.offset[e + 1]; ++p) {
             const Index k = inc_.beam[p];
             if (broken_[k]) continue;
             const Index o = i_[k] == e ? j_[k] : i_[k];
-            for (size_t c = 0; c < 6; ++c)
-                t[c] += element_volume_[o] * from[o][c];
+            intact_.push_back({o, k});
             v += element_volume_[o];
         }
+        neighbourhood_volume_[e] = v;
+        intact_offset_[e + 1] = static_cast<Index>(intact_.size());
+    }
+    intact_version_ = broken_version_;
+}
+
+void CohesiveBeams::neighbourhood_mean(int ring) {
+    const auto n = static_cast<Index>(element_volume_.size());
+    const bool per_beam = !inverse_ratio_beam_.empty();
+    const bool last = ring + 1 == rings_;
+    const std::vector<Sym3>& from = weighted_[ring % 2];
+    std::vector<Sym3>& next = weighted_[(ring + 1) % 2];
+#pragma omp parallel for schedule(static)
+    for (Index e = 0; e < n; ++e) {
+        Sym3 t = from[e];
+        double largest = 0.0;  // the largest sigma_t / sigma_c of its intact beams
+        double weakest = kInf; // and their smallest strength
+        for (Index q = intact_offset_[e]; q < intact_offset_[e + 1]; ++q) {
+            const Bonded b = intact_[q];
+            for (size_t c = 0; c < 6; ++c)
+                t[c] += from[b.other][c];
+            if (last) {
+                if (per_beam) largest = std::max(largest, inverse_ratio_beam_[b.beam]);
+                weakest = std::min(weakest, strength_[b.beam]);
+            }
+        }
+        const double v = neighbourhood_volume_[e];
         for (double& c : t)
             c /= v;
-        to[e] = t;
-        // The last ring's screening bound, in the same pass.
-        if (last)
-            element_eq_[e] = per_beam ? coulomb_mohr_bound_any(t, inverse_ratio_)
-                                      : coulomb_mohr_bound(t, inverse_ratio_);
+        if (!last) {
+            for (size_t c = 0; c < 6; ++c)
+                next[e][c] = element_volume_[e] * t[c];
+            continue;
+        }
+        neighbourhood_stress_[e] = t;
+        // The screening bound, in the same pass: with a ratio per beam, for the largest
+        // of the element's own beams (every beam it screens is one of them; the largest
+        // of all, in a grain whose cold beams take m 500 and its hot ones 2.6, let
+        // through half the intact beams to the eigenvalues).
+        element_eq_[e] = per_beam ? coulomb_mohr_bound_any(t, largest, weakest)
+                                  : coulomb_mohr_bound(t, inverse_ratio_, weakest);
     }
 }
 
@@ -743,19 +744,20 @@ void CohesiveBeams::restore(const core::StateReader& in) {
 }
 
 std::size_t CohesiveBeams::memory_bytes() const {
-    std::size_t n = capacity_bytes(hot_) + capacity_bytes(load_) + capacity_bytes(i_) +
-                    capacity_bytes(j_) + capacity_bytes(rb_) + capacity_bytes(e_) +
-                    capacity_bytes(nu_) + capacity_bytes(strength_) + capacity_bytes(break_time_) +
-                    capacity_bytes(sigma_vm_) + capacity_bytes(sigma_) + capacity_bytes(tau_) +
-                    capacity_bytes(sigma_eq_) + capacity_bytes(broken_) +
-                    capacity_bytes(halo_load_) + capacity_bytes(inc_.offset) +
-                    capacity_bytes(inc_.beam) + capacity_bytes(schedule_.slot_chunk) +
-                    capacity_bytes(schedule_.chunk_element) + capacity_bytes(schedule_.chunk_beam) +
-                    capacity_bytes(schedule_.compute) + capacity_bytes(schedule_.slot_halo) +
-                    capacity_bytes(schedule_.halo) + capacity_bytes(schedule_.gather) +
-                    capacity_bytes(element_volume_) + capacity_bytes(element_stress_) +
-                    capacity_bytes(element_eq_) + capacity_bytes(neighbourhood_stress_) +
-                    capacity_bytes(ring_scratch_) + capacity_bytes(inverse_ratio_beam_);
+    std::size_t n =
+        capacity_bytes(hot_) + capacity_bytes(load_) + capacity_bytes(i_) + capacity_bytes(j_) +
+        capacity_bytes(rb_) + capacity_bytes(e_) + capacity_bytes(nu_) + capacity_bytes(strength_) +
+        capacity_bytes(break_time_) + capacity_bytes(sigma_vm_) + capacity_bytes(sigma_) +
+        capacity_bytes(tau_) + capacity_bytes(sigma_eq_) + capacity_bytes(broken_) +
+        capacity_bytes(halo_load_) + capacity_bytes(inc_.offset) + capacity_bytes(inc_.beam) +
+        capacity_bytes(schedule_.slot_chunk) + capacity_bytes(schedule_.chunk_element) +
+        capacity_bytes(schedule_.chunk_beam) + capacity_bytes(schedule_.compute) +
+        capacity_bytes(schedule_.slot_halo) + capacity_bytes(schedule_.halo) +
+        capacity_bytes(schedule_.gather) + capacity_bytes(element_volume_) +
+        capacity_bytes(element_stress_) + capacity_bytes(element_eq_) +
+        capacity_bytes(neighbourhood_stress_) + capacity_bytes(weighted_[0]) +
+        capacity_bytes(weighted_[1]) + capacity_bytes(intact_offset_) + capacity_bytes(intact_) +
+        capacity_bytes(neighbourhood_volume_) + capacity_bytes(inverse_ratio_beam_);
     for (const auto& over : over_)
         n += capacity_bytes(over);
     return n;

@@ -256,16 +256,31 @@ class CohesiveBeams final : public core::StateOwner {
     void element_stresses(const ElementState& s);
     double element_equivalent(Index k) const;
     void find_element_overloads(const ElementState& s);
-    /// to = the volume mean of from over each element and its bonded neighbours; on
-    /// the last ring also each element's screening bound into element_eq_.
-    void neighbourhood_mean(const std::vector<Sym3>& from, std::vector<Sym3>& to, bool last);
+    /// One ring: the volume mean over each element and its bonded neighbours of the
+    /// stresses whose volume-weighted values weighted_[ring % 2] holds; the last ring
+    /// writes neighbourhood_stress_ and each element's screening bound (element_eq_),
+    /// the others the next ring's weighted values.
+    void neighbourhood_mean(int ring);
     std::vector<double> element_volume_; ///< only for the element-stress criterion
     std::vector<Sym3> element_stress_;
     std::vector<Sym3> neighbourhood_stress_; ///< volume mean over an element and its bonded
                                              ///< neighbours: what the criterion reads
     std::vector<double> element_eq_;         ///< sigma_1 - sigma_3 / m of that
     int rings_ = 1;                          ///< volume means in turn
-    std::vector<Sym3> ring_scratch_;         ///< the previous ring's means, rings_ > 1
+    /// A ring's input times each element's volume (each product once, where every
+    /// neighbour took it again), the two rings' in turn.
+    std::vector<Sym3> weighted_[2];
+    /// Each element's intact beams in the order of inc_ (the other end and the beam),
+    /// and its volume with its bonded neighbours', as of broken_version_
+    /// intact_version_: the rings walk these, not every beam end with its test.
+    struct Bonded {
+        Index other, beam;
+    };
+    std::vector<Index> intact_offset_;
+    std::vector<Bonded> intact_;
+    std::vector<double> neighbourhood_volume_;
+    long intact_version_ = -1;
+    void list_intact();
     core::Incidence inc_;
     Schedule schedule_;
     core::ThreadShares shares_;   ///< each slot's share of the beam ends
