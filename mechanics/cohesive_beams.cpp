@@ -321,7 +321,12 @@ void CohesiveBeams::neighbourhood_mean(int ring) {
     const bool last = ring + 1 == rings_;
     const std::vector<Sym3>& from = weighted_[ring % 2];
     std::vector<Sym3>& next = weighted_[(ring + 1) % 2];
-#pragma omp parallel for schedule(static)
+    // Refining the screening bounds is kept while it clears a quarter of the elements
+    // it is tried on, and tried again every 64th step when it is not.
+    const bool refine = last && (refine_screen_ || screen_calls_ % 64 == 0);
+    if (last) ++screen_calls_;
+    long refined = 0, cleared = 0;
+#pragma omp parallel for schedule(static) reduction(+ : refined, cleared)
     for (Index e = 0; e < n; ++e) {
         Sym3 t = from[e];
         double largest = 0.0;  // the largest sigma_t / sigma_c of its intact beams
@@ -348,9 +353,13 @@ void CohesiveBeams::neighbourhood_mean(int ring) {
         // of the element's own beams (every beam it screens is one of them; the largest
         // of all, in a grain whose cold beams take m 500 and its hot ones 2.6, let
         // through half the intact beams to the eigenvalues).
-        element_eq_[e] = per_beam ? coulomb_mohr_bound_any(t, largest, weakest)
-                                  : coulomb_mohr_bound(t, inverse_ratio_, weakest);
+        const Screened b =
+            screening_bound(t, per_beam ? largest : inverse_ratio_, per_beam, weakest, refine);
+        element_eq_[e] = b.bound;
+        refined += b.refined ? 1 : 0;
+        cleared += b.cleared ? 1 : 0;
     }
+    if (refined > 0) refine_screen_ = 4 * cleared >= refined;
 }
 
 double CohesiveBeams::element_equivalent(Index k) const {

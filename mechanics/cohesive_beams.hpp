@@ -280,6 +280,8 @@ class CohesiveBeams final : public core::StateOwner {
     std::vector<Bonded> intact_;
     std::vector<double> neighbourhood_volume_;
     long intact_version_ = -1;
+    bool refine_screen_ = true; ///< whether the screening bounds are refined (neighbourhood_mean)
+    long screen_calls_ = 0;
     void list_intact();
     core::Incidence inc_;
     Schedule schedule_;

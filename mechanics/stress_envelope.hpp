@@ -95,24 +95,31 @@ inline Extremes gershgorin_bounds(const std::array<double, 6>& t) {
     return {hi + margin, lo - margin};
 }
 
-/// An upper bound of coulomb_mohr_of, from Gershgorin's discs where they already stay
-/// under `needed` (the screening compares it with the weakest strength it screens
-/// for, and a bound below that needs no refining: refining every element cost a
-/// fifth of a calibrated grain's step), else from principal_bounds.
-inline double coulomb_mohr_bound(const std::array<double, 6>& t, double inverse_ratio,
-                                 double needed = -kInf) {
-    const auto of = [&](const Extremes& e) { return e.hi - inverse_ratio * e.lo; };
-    const double first = of(gershgorin_bounds(t));
-    return first <= needed ? first : std::min(first, of(principal_bounds(t)));
+/// An upper bound of coulomb_mohr_of at the ratio r, or with `any` for every ratio in
+/// [0, r] (-r lo is largest at 0 where lo >= 0 and at r where lo < 0).
+inline double coulomb_mohr_bound(const Extremes& e, double r, bool any) {
+    return e.hi - r * (any ? std::min(e.lo, 0.0) : e.lo);
 }
 
-/// The same for every r in [0, largest] (-r lo is largest at r = 0 where lo >= 0 and
-/// at the largest r where lo < 0).
-inline double coulomb_mohr_bound_any(const std::array<double, 6>& t, double largest,
-                                     double needed = -kInf) {
-    const auto of = [&](const Extremes& e) { return e.hi - largest * std::min(e.lo, 0.0); };
-    const double first = of(gershgorin_bounds(t));
-    return first <= needed ? first : std::min(first, of(principal_bounds(t)));
+/// A screening bound and what refining it did.
+struct Screened {
+    double bound;
+    bool refined; ///< principal_bounds was taken
+    bool cleared; ///< and brought the bound to `needed` or under
+};
+
+/// Gershgorin's bound where it already stays at or under `needed` (the weakest strength
+/// it screens for: a bound below that needs no refining), else, with `refine`, the
+/// smaller of it and principal_bounds'. Refining pays where it clears an element
+/// (a compressed grain, where Gershgorin's sigma_1 is far too high) and costs where the
+/// stress is truly near the strength (a bend's outer fibre: 18 % more time per step
+/// when every such element took it), so the caller decides from what it did.
+inline Screened screening_bound(const std::array<double, 6>& t, double r, bool any, double needed,
+                                bool refine) {
+    const double first = coulomb_mohr_bound(gershgorin_bounds(t), r, any);
+    if (first <= needed || !refine) return {first, false, false};
+    const double fine = std::min(first, coulomb_mohr_bound(principal_bounds(t), r, any));
+    return {fine, true, fine <= needed};
 }
 
 } // namespace abrade::mechanics

@@ -9,6 +9,7 @@
 #include <random>
 
 using namespace abrade::mechanics;
+using abrade::kInf;
 
 namespace {
 using Sym3 = std::array<double, 6>;
@@ -40,13 +41,19 @@ TEST(StressEnvelope, BoundNeverUnderTheEigenvalues) {
             t = rotated(s * Eigen::Vector3d(0.0, 0.0, u(rng)), 3.0 * u(rng)); // uniaxial
         for (const double r : {0.0, 1.0 / 500, 1.0 / 2.6, 1.0}) {
             const double exact = coulomb_mohr_of(t, r);
-            ASSERT_GE(coulomb_mohr_bound(t, r), exact) << n << " r " << r;
-            ASSERT_GE(coulomb_mohr_bound_any(t, r), exact) << n << " r " << r;
-            ASSERT_GE(coulomb_mohr_bound_any(t, 1.0), exact) << n << " r " << r;
+            for (const bool refine : {false, true}) {
+                ASSERT_GE(screening_bound(t, r, false, -kInf, refine).bound, exact)
+                    << n << " r " << r;
+                ASSERT_GE(screening_bound(t, r, true, -kInf, refine).bound, exact)
+                    << n << " r " << r;
+                ASSERT_GE(screening_bound(t, 1.0, true, -kInf, refine).bound, exact) << n;
+            }
         }
         const double scale_of =
             std::abs(coulomb_mohr_of(t, 0.0)) + std::abs(coulomb_mohr_of(t, 1.0));
-        if (coulomb_mohr_bound(t, 0.2) - coulomb_mohr_of(t, 0.2) < 0.01 * scale_of) ++tight;
+        if (screening_bound(t, 0.2, false, -kInf, true).bound - coulomb_mohr_of(t, 0.2) <
+            0.01 * scale_of)
+            ++tight;
     }
     std::printf("bound within 1 %% of the envelope's scale: %.2f %% of draws\n",
                 100.0 * static_cast<double>(tight) / kDraws);
@@ -66,6 +73,12 @@ TEST(StressEnvelope, TightOnARotatedCompression) {
         EXPECT_GT(e.lo, -300e6 * 1.01) << a;
         // m 500, the cold grain's ratio: the bound within 1 % of the envelope.
         const double exact = coulomb_mohr_of(t, 1.0 / 500);
-        EXPECT_NEAR(coulomb_mohr_bound(t, 1.0 / 500), exact, 0.01 * 300e6) << a;
+        EXPECT_NEAR(screening_bound(t, 1.0 / 500, false, -kInf, true).bound, exact, 0.01 * 300e6)
+            << a;
+        // Where Gershgorin's bound already clears the strength, it is taken as it is.
+        const Screened loose = screening_bound(t, 1.0 / 500, false, 1e12, true);
+        EXPECT_FALSE(loose.refined);
+        const Screened cleared = screening_bound(t, 1.0 / 500, false, 10e6, true);
+        EXPECT_TRUE(cleared.refined && cleared.cleared) << cleared.bound;
     }
 }
