@@ -4,7 +4,6 @@
 #include "mechanics/load_shares.hpp"
 #include "thermal/contact_radius.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace abrade::coupling {
@@ -198,8 +197,7 @@ void build_temperature_strength(Scene& s) {
     s.beam_temperature.set_strength_table(s.c, s.breakable_beams);
 }
 void build_ductile_transition(Scene& s) {
-    const auto m = s.c.reals("micro.compressive_ratio_values");
-    s.mech->beams->set_ratio_per_beam(*std::min_element(m.begin(), m.end()));
+    s.mech->beams->set_ratio_per_beam();
     s.beam_temperature.set_ratio_table(s.c);
 }
 void build_thermal_expansion(Scene& s) {

@@ -250,15 +250,11 @@ void CohesiveBeams::set_element_stress_criterion(double compressive_ratio,
     set_failure_criterion(FailureCriterion::ElementStress, compressive_ratio);
 }
 
-void CohesiveBeams::set_ratio_per_beam(double least) {
+void CohesiveBeams::set_ratio_per_beam() {
     if (criterion_ != FailureCriterion::ElementStress)
         throw std::invalid_argument("a ratio per beam needs the element-stress criterion");
-    if (!(least >= 1.0))
-        throw std::invalid_argument("the compressive strength ratio must be at least 1");
+    // Each element's screening bound takes the largest of its own beams' ratios.
     inverse_ratio_beam_.assign(hot_.size(), inverse_ratio_);
-    // The largest sigma_t / sigma_c a beam may take (each element's screening bound
-    // takes its own beams' largest).
-    inverse_ratio_ = std::max(inverse_ratio_, 1.0 / least);
 }
 
 void CohesiveBeams::element_stresses(const ElementState& s) {

@@ -44,6 +44,7 @@
 #include "mechanics/element_state.hpp"
 
 #include <array>
+#include <stdexcept>
 #include <vector>
 
 namespace abrade::mechanics {
@@ -128,10 +129,14 @@ class CohesiveBeams final : public core::StateOwner {
     /// Beam k's free length now, m (effect thermal_expansion; the packed length at start).
     void set_rest_length(Index k, double l0) { hot_[k].l0 = l0; }
     /// The element-stress criterion with a ratio m per beam (effect ductile_transition:
-    /// it follows the beam's temperature); `least` is the smallest m any beam will
-    /// take, which bounds the elements' screening. Allocates one value per beam.
-    void set_ratio_per_beam(double least);
-    void set_compressive_ratio(Index k, double m) { inverse_ratio_beam_[k] = 1.0 / m; }
+    /// it follows the beam's temperature, set by set_compressive_ratio; each element's
+    /// screening takes the largest ratio of its own beams). Allocates one value per beam.
+    void set_ratio_per_beam();
+    void set_compressive_ratio(Index k, double m) {
+        if (!(m >= 1.0))
+            throw std::invalid_argument("the compressive strength ratio must be at least 1");
+        inverse_ratio_beam_[k] = 1.0 / m;
+    }
     /// For a restart: the failure state as a checkpoint holds it.
     void restore_failure(std::vector<unsigned char> broken, std::vector<double> break_time);
     /// Checkpoint: failure state, and the E_mu, strength and rest length the
@@ -244,7 +249,7 @@ class CohesiveBeams final : public core::StateOwner {
     mutable std::vector<double> energy_;                      ///< per beam, strain_energy's scratch
     FailureCriterion criterion_ = FailureCriterion::VonMises;
     double inverse_ratio_ = 1.0; ///< sigma_t / sigma_c, Coulomb-Mohr
-    /// Per beam, with set_ratio_per_beam; inverse_ratio_ is then their largest.
+    /// Per beam, with set_ratio_per_beam (inverse_ratio_ is then unused).
     std::vector<double> inverse_ratio_beam_;
     std::vector<unsigned char> broken_;
     long broken_version_ = 0;

@@ -65,6 +65,15 @@ void expect_all_finite(const CaseRun& run) {
     walk(run.summary, "");
 }
 
+// A warning said on stderr and first in summary.json's warnings.
+void expect_warned(const CaseRun& run, const std::string& said) {
+    EXPECT_NE(run.r.output.find("abrade: warning: "), std::string::npos) << run.r.output;
+    EXPECT_NE(run.r.output.find(said), std::string::npos) << run.r.output;
+    ASSERT_TRUE(run.summary.contains("warnings")) << run.summary.dump();
+    EXPECT_NE(run.summary["warnings"][0].get<std::string>().find(said), std::string::npos)
+        << run.summary["warnings"];
+}
+
 } // namespace
 
 // 1. A step six times the critical estimate: caught, exit 3, element and time named.
@@ -154,9 +163,7 @@ TEST(StabilitySuite, TinyElementsStiffThermalConverges) {
                                                            "--set run.t_end=0.1ms");
     ASSERT_EQ(slow.r.exit_code, 0) << slow.r.output;
     const std::string said = "steps (a stiff network";
-    EXPECT_NE(slow.r.output.find(said), std::string::npos) << slow.r.output;
-    ASSERT_TRUE(slow.summary.contains("warnings"));
-    EXPECT_NE(slow.summary["warnings"][0].get<std::string>().find(said), std::string::npos);
+    expect_warned(slow, said);
     const double slow_in = slow.summary["energy_in_J"];
     EXPECT_NEAR(slow.summary["enthalpy_J"].get<double>(), slow_in, 1e-9 * slow_in);
     expect_all_finite(slow);
@@ -176,8 +183,7 @@ TEST(StabilitySuite, HeatPastThePropertyTables) {
     const std::string warning = "is above material.melting_temperature (2072 C)";
     EXPECT_NE(run.r.output.find("abrade: warning: peak temperature"), std::string::npos)
         << run.r.output;
-    ASSERT_TRUE(run.summary.contains("warnings"));
-    EXPECT_NE(run.summary["warnings"][0].get<std::string>().find(warning), std::string::npos);
+    expect_warned(run, warning);
     // Below it, nothing is said.
     const CaseRun mild = run_case("heat_past_tables", "--set thermal.flux=2e8");
     ASSERT_EQ(mild.r.exit_code, 0) << mild.r.output;
@@ -224,9 +230,7 @@ TEST(StabilitySuite, OutputsTheDiskCannotHoldAreRefusedBeforeTheRun) {
                                               "--set output.vtk=false");
     ASSERT_EQ(often.r.exit_code, 0) << often.r.output;
     const std::string said = "is below the time step";
-    EXPECT_NE(often.r.output.find(said), std::string::npos) << often.r.output;
-    ASSERT_TRUE(often.summary.contains("warnings"));
-    EXPECT_NE(often.summary["warnings"][0].get<std::string>().find(said), std::string::npos);
+    expect_warned(often, said);
 }
 
 // 5c. Pair contacts 2,600 times stiffer than the beams: a compressed pair whose beam
@@ -236,8 +240,7 @@ TEST(StabilitySuite, ContactsFarStifferThanTheBeamsAreWarnedOf) {
     const CaseRun stiff = run_case("cascade", "--set contact.stiffness=1e10");
     const std::string said = "contact.stiffness 1e+10 N/m is";
     EXPECT_NE(stiff.r.output.find("abrade: warning: " + said), std::string::npos) << stiff.r.output;
-    ASSERT_TRUE(stiff.summary.contains("warnings")) << stiff.summary.dump();
-    EXPECT_NE(stiff.summary["warnings"][0].get<std::string>().find(said), std::string::npos);
+    expect_warned(stiff, said);
     const CaseRun usual = run_case("cascade");
     EXPECT_EQ(usual.r.output.find("contact.stiffness"), std::string::npos) << usual.r.output;
 }
@@ -294,8 +297,7 @@ TEST(StabilitySuite, CoarsestCouplingIntervalKeepsTheHeatBalance) {
     const std::string said =
         "coupling.interval (" + std::to_string(steps) + " steps) is not shorter than the run";
     EXPECT_NE(once.r.output.find("abrade: warning: " + said), std::string::npos) << once.r.output;
-    ASSERT_TRUE(once.summary.contains("warnings"));
-    EXPECT_NE(once.summary["warnings"][0].get<std::string>().find(said), std::string::npos);
+    expect_warned(once, said);
 }
 
 // 9. CVODE out of steps: exit 3 with its diagnosis and the time.

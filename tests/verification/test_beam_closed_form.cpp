@@ -292,7 +292,8 @@ TEST(BeamClosedForm, ElementStressRingsAverageTheNeighboursNeighbours) {
 
 // Effect ductile_transition's ratio per beam: a compressed pair breaks at m times its
 // tensile strength for the beam's own m (8: brittle; 1: ductile, alike), and the
-// elements' screening, bounded with the smallest m, lets no break through unseen.
+// elements' screening, bounded with each element's beams' smallest m, lets no break
+// through unseen.
 TEST(BeamClosedForm, ElementStressRatioPerBeamTellsBrittleFromDuctile) {
     const double strain = 2e-4, volume = 3e-17;
     Pair p;
@@ -301,14 +302,14 @@ TEST(BeamClosedForm, ElementStressRatioPerBeamTellsBrittleFromDuctile) {
     for (const double m : {8.0, 1.0}) {
         CohesiveBeams beams(p.store, p.elements, {kRatio, kE, kNu});
         beams.set_element_stress_criterion(20.0, {volume, volume});
-        beams.set_ratio_per_beam(1.0);
+        beams.set_ratio_per_beam();
         beams.set_compressive_ratio(0, m);
         auto breaks = [&](double strength) { return breaks_at(beams, p, strength); };
         EXPECT_FALSE(breaks(sigma / m * (1 + 1e-9))) << "m " << m;
         EXPECT_TRUE(breaks(sigma / m * (1 - 1e-9))) << "m " << m;
     }
     CohesiveBeams von_mises(p.store, p.elements, {kRatio, kE, kNu});
-    EXPECT_THROW(von_mises.set_ratio_per_beam(1.0), std::invalid_argument);
+    EXPECT_THROW(von_mises.set_ratio_per_beam(), std::invalid_argument);
 }
 
 TEST(BeamClosedForm, ObjectiveUnderLargeRigidRotation) {
