@@ -385,6 +385,14 @@ std::vector<KeySpec> make_keys() {
     range(add("run.rest_check_interval", T::Integer, "-", "200",
               "Steps between the checks of run.rest_tolerance."),
           1, 1e9);
+    add("run.stop_column", T::String, "-", "\"\"",
+        "A series.csv column (e.g. a platen's top.force_z_sum) the run watches: it stops at "
+        "the first output row where the column's magnitude has fallen below "
+        "run.stop_below_peak times its largest so far, so a test to failure ends once the "
+        "sample has broken. Empty: run to t_end.");
+    range(add("run.stop_below_peak", T::Real, "-", "0.5",
+              "The fraction of its peak under which run.stop_column stops the run."),
+          0, 1);
     range(add("run.escape_distance", T::Real, "m", "0.0",
               "An element farther than this from the body's starting centre has flown off: it "
               "is frozen where it is and counted (escaped_elements). 0: ten body sizes."),

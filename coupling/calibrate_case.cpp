@@ -227,7 +227,7 @@ nlohmann::json calibrate_strength(const RunOptions& options, const Prepared& pre
         return out;
     };
     // The peak of |force_z| over the run times per_newton, per packing; the sample
-    // must have broken.
+    // must have broken: its force fallen under run.stop_below_peak of that peak.
     auto strengths = [&](double factor, const std::vector<std::string>& extra) {
         std::vector<double> out;
         for (const long seed : seeds) {
@@ -236,6 +236,9 @@ nlohmann::json calibrate_strength(const RunOptions& options, const Prepared& pre
                 r.overrides.push_back(v);
             r.overrides.insert(r.overrides.end(), extra.begin(), extra.end());
             r.overrides.push_back("body.seed=" + std::to_string(seed));
+            // A trial ends once its sample has broken, unless the case watches its own.
+            if (c.string("run.stop_column").empty())
+                r.overrides.push_back("run.stop_column=\"" + column + "\"");
             r.output_dir = prep.out / ("test_" + std::to_string(++n));
             r.quiet = true;
             const fs::path dir = run_case(r).dir;
@@ -245,7 +248,7 @@ nlohmann::json calibrate_strength(const RunOptions& options, const Prepared& pre
             };
             const double peak = std::max(-get("measures_min"), get("measures_max"));
             const double last = std::abs(get("measures_final"));
-            if (!(last < 0.5 * peak))
+            if (!(last < c.real("run.stop_below_peak") * peak))
                 c.fail("run.t_end", "strength test " + std::to_string(n) +
                                         ": the sample still carries " +
                                         std::to_string(last / peak * 100.0) +

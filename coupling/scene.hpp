@@ -44,6 +44,11 @@ struct Scene {
     bool sweep = false;                         ///< effect debris_removal
     std::vector<unsigned char> breakable_beams; ///< two_zone: only these may break
     long interval = 1;                          ///< mechanical steps per thermal interval
+    /// run.stop_column: its index in the series (-1: none), the fraction of its peak
+    /// magnitude under which the run stops, and the broken_beams column, whose first
+    /// nonzero row starts the watch (a dynamic start's first rows swing).
+    long stop_column = -1, broken_column = -1;
+    double stop_below_peak = 0.0;
 
     /// Time step and count of the loop: the mechanical ones, or, without mechanics,
     /// the output interval.

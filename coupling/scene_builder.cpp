@@ -249,6 +249,27 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
         s.start_positions = body.elements.position;
     }
     publish(s);
+    if (const std::string stop = c.string("run.stop_column"); !stop.empty()) {
+        if (!s.failure)
+            c.fail("run.stop_column", "it ends a test to failure once the sample has broken: "
+                                      "the case has no effect failure");
+        const auto& cols = s.output.series.columns();
+        const auto column = [&cols](const std::string& name) {
+            return std::find_if(cols.begin(), cols.end(), [&name](const core::SeriesColumn& k) {
+                return k.csv_name == name;
+            });
+        };
+        const auto it = column(stop);
+        if (it == cols.end()) {
+            std::string names;
+            for (const auto& k : cols)
+                names += (names.empty() ? "" : ", ") + k.csv_name;
+            c.fail("run.stop_column", "series.csv has no column '" + stop + "'; it has " + names);
+        }
+        s.stop_column = it - cols.begin();
+        s.broken_column = column("broken_beams") - cols.begin();
+        s.stop_below_peak = c.real("run.stop_below_peak");
+    }
     s.setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     return scene;
 }

@@ -173,6 +173,18 @@ nlohmann::json measures(Scene& s) {
     return m;
 }
 
+// run.stop_column's magnitude in a row of the series, in series.csv's units; 0 before
+// the first beam broke.
+double stop_value(const Scene& s, size_t row) {
+    const auto& cols = s.output.series.columns();
+    const auto at = [&](long c) {
+        return s.output.series.values()[row * cols.size() + static_cast<size_t>(c)];
+    };
+    if (at(s.broken_column) == 0.0) return 0.0;
+    const auto& col = cols[static_cast<size_t>(s.stop_column)];
+    return std::abs(at(s.stop_column) * col.csv_scale + col.csv_offset);
+}
+
 } // namespace
 
 nlohmann::json run_scene(Scene& s, const SceneIo& io) {
@@ -215,6 +227,14 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
         ckpt_dt > 0 ? (std::floor(static_cast<double>(s.step) * s.dt / ckpt_dt) + 1) * ckpt_dt
                     : kInf;
     int stopped = 0;
+    // run.stop_column: its peak over the rows so far (a restart's too), and the time of
+    // the row that fell below its share of it; the run ends at the next coupling
+    // boundary, where a checkpoint is whole.
+    double stop_peak = 0.0, fell_at = -1.0;
+    if (s.stop_column >= 0)
+        for (size_t r = 0; r < s.output.series.rows(); ++r)
+            stop_peak = std::max(stop_peak, stop_value(s, r));
+    bool fell = false;
     const auto t_loop = Clock::now();
     const long first = s.step + 1;
     try {
@@ -254,8 +274,17 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
             // A stop request waits for the coupling boundary, where the state is whole.
             stopped = boundary ? core::stop_requested() : 0;
             const bool rest = boundary && s.mech && s.mech->at_rest();
-            if (out_now || stopped || rest) {
+            const bool fell_now = boundary && fell;
+            if (out_now || stopped || rest || fell_now) {
                 output(s, t);
+                if (s.stop_column >= 0 && !fell) {
+                    const double v = stop_value(s, s.output.series.rows() - 1);
+                    stop_peak = std::max(stop_peak, v);
+                    if (stop_peak > 0 && v < s.stop_below_peak * stop_peak) {
+                        fell = true;
+                        fell_at = t;
+                    }
+                }
                 if (due) ++s.next_output;
                 std::ostringstream text;
                 text.precision(3);
@@ -269,7 +298,7 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
                 checkpoint();
                 next_ckpt = (std::floor(t / ckpt_dt) + 1) * ckpt_dt;
             }
-            if (stopped || rest) break;
+            if (stopped || rest || fell_now || (fell && boundary)) break;
         }
     } catch (const NumericalError&) {
         // What the run had stays readable: the series so far goes into results.h5.
@@ -280,10 +309,15 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
     s.output.write_series();
     progress.done(
         stopped ? (checkpoints ? "(stopped by signal, checkpoint written)" : "(stopped by signal)")
-                : "");
+        : fell  ? "(stopped: " + s.c.string("run.stop_column") + " fell below " +
+                     std::to_string(std::lround(100 * s.stop_below_peak)) + " % of its peak)"
+               : "");
     s.loop_s = seconds_since(t_loop);
     nlohmann::json m = measures(s);
     if (stopped) m["stopped_by_signal"] = stopped;
+    if (fell)
+        m["stopped_below_peak"] = {
+            {"column", s.c.string("run.stop_column")}, {"peak", stop_peak}, {"time_s", fell_at}};
     return m;
 }
 

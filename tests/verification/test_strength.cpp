@@ -70,6 +70,28 @@ TEST(StrengthTests, CalibrateRefusesASampleThatHasNotBroken) {
     EXPECT_NE(r.output.find("it has not broken; raise run.t_end"), std::string::npos) << r.output;
 }
 
+// run.stop_column ends a test to failure once the platen's force has fallen under half
+// its peak after the first break: the rows written are the run to t_end's first rows,
+// character for character, and its peak the same, at a fraction of the steps.
+TEST(StrengthTests, StopsOnceBrokenWithThePeakOfTheWholeRun) {
+    const std::string file = (source_dir() / "cases/verification/strength_tension.toml").string();
+    const fs::path full = temp_dir("stop_full"), stop = temp_dir("stop_below_peak");
+    ASSERT_EQ(run_abrade("run " + file + " -q -o " + full.string()).exit_code, 0);
+    const auto r = run_abrade("run " + file + " -q -o " + stop.string() +
+                              " --set run.stop_column=top.force_z_sum");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string all = read_file(full / "series.csv"), part = read_file(stop / "series.csv");
+    ASSERT_LT(part.size(), all.size() / 2) << "it did not stop early";
+    EXPECT_EQ(all.substr(0, part.size()), part);
+    const auto a = read_json(full / "summary.json"), b = read_json(stop / "summary.json");
+    const double peak = -a["measures_min"]["top.force_z_sum"].get<double>();
+    EXPECT_EQ(b["stopped_below_peak"]["peak"].get<double>(), peak);
+    EXPECT_EQ(-b["measures_min"]["top.force_z_sum"].get<double>(), peak);
+    EXPECT_LT(std::abs(b["measures_final"]["top.force_z_sum"].get<double>()), 0.5 * peak);
+    EXPECT_GT(b["broken_beams"].get<int>(), 0);
+    EXPECT_FALSE(a.contains("stopped_below_peak"));
+}
+
 // The tension case's platens are frictionless and their reaction is the beams' pull:
 // before the first break the sample's stress over its middle's strain is the
 // tensile case's E (443.5 GPa, a static test of the same body) within 1 % (local
@@ -123,8 +145,11 @@ TEST(StrengthTests, BendCalibratedOnAluminaHoldsItsTableColdAndHot) {
 // reach 1.5 (von Mises, Coulomb-Mohr on the fibres) and 3.2 (on the section). Each test at 0.1 GPa,
 // the compression's platen four times faster (halving it moves the peak by -2 %).
 TEST(StrengthTests, ElementStressCompressesFarAboveItsTension) {
+    // Each run ends once its force has fallen under half its peak after the first
+    // break (the peaks those of the runs to t_end, bit for bit).
     const std::string es = " --set micro.failure_criterion=element_stress"
-                           " --set micro.compressive_ratio=20 --set micro.failure_stress=1e8";
+                           " --set micro.compressive_ratio=20 --set micro.failure_stress=1e8"
+                           " --set run.stop_column=top.force_z_sum";
     const auto peak = [&](const std::string& name, const std::string& extra) {
         return peak_force("cases/verification/strength_tension.toml", name, es + extra,
                           "top.force_z_sum") /
@@ -144,6 +169,10 @@ namespace {
 // Two rings at compressive ratio m and 0.1 GPa, the means over packings 1-3 of the
 // bend's flexural strength and the cube's compressive one (Pa). The platens' speeds
 // scale the motion with the strength, so the strengths are linear in the micro one.
+// Each run ends once its force has fallen under 70 % (bend; its halves still carry
+// 65 % at 20 us) or 60 % (compression) of its peak after the first break: the peaks
+// are those of the runs to t_end bit for bit, at half the time (measured once on both
+// ratios' twelve runs).
 struct TwoRingStrengths {
     double flexural = 0, compressive = 0;
 };
@@ -156,12 +185,16 @@ TwoRingStrengths two_ring_strengths(double m, const std::string& name) {
         const std::string sets = es.str() + " --set body.seed=" + std::to_string(seed);
         mean.flexural += peak_force("cases/verification/strength_bend.toml", name + "_bend",
                                     sets + " --set 'condition.press.velocity=[0,0,-0.006]'"
-                                           " --set run.t_end=20e-6",
+                                           " --set run.t_end=20e-6"
+                                           " --set run.stop_column=load.force_z_sum"
+                                           " --set run.stop_below_peak=0.7",
                                     "load.force_z_sum") *
                          3.516e9 / 3;
         mean.compressive +=
             peak_force("cases/verification/strength_tension.toml", name + "_compression",
-                       sets + " --set 'condition.pull.velocity=[0,0,-0.04]' --set run.t_end=10e-6",
+                       sets +
+                           " --set 'condition.pull.velocity=[0,0,-0.04]' --set run.t_end=10e-6"
+                           " --set run.stop_column=top.force_z_sum --set run.stop_below_peak=0.6",
                        "top.force_z_sum") /
             3.6e-9 / 3;
     }
