@@ -11,10 +11,12 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DABRADE_SANITIZE=ON 
 cmake --build build-asan -j"$(nproc)" >/dev/null
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Two tests are left out here, each minutes under the sanitizers, that repeat on a
-# larger scale what smaller tests in this run already take through the same code:
-# the folded step on the main job (Determinism.OneAndTwoThreadsGiveIdenticalResults
-# takes the threads' paths) and the tensile test on five cube sizes
-# (TensileTest.LinearInMicroModulus). The main build runs both.
+# Three tests are left out here, each half a minute or more under the sanitizers, that
+# repeat on a larger or longer scale what shorter tests in this run already take through
+# the same code: the folded step on the main job
+# (Determinism.OneAndTwoThreadsGiveIdenticalResults takes the threads' paths), the
+# tensile test on five cube sizes (TensileTest.LinearInMicroModulus) and a bar's
+# expansion in a steady gradient over 5 us of steps (ThermalExpansion's heated face
+# conducts and expands through the same code). The main build runs all three.
 ctest --test-dir build-asan -j"$(nproc)" -L "unit|verification" --output-on-failure --timeout 1500 \
-      -E "^(Determinism.FoldedStepMatchesTheGeneralStep|TensileTest.ConvergesWithSampleSize)$"
+      -E "^(Determinism.FoldedStepMatchesTheGeneralStep|TensileTest.ConvergesWithSampleSize|ThermalExpansion.LinearGradientIsTakenWithoutStress)$"

@@ -1,11 +1,75 @@
 #include "thermal/conduction_calibration.hpp"
 
-#include "thermal/cvode_solver.hpp"
+#include "core/errors.hpp"
 
+#include <Eigen/SparseLU>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace abrade::thermal {
+
+std::vector<double> steady_state(const ThermalNetwork& net, std::vector<double> t,
+                                 const std::vector<Index>& held, double span) {
+    const auto n = static_cast<size_t>(net.size());
+    std::vector<Index> start, column;
+    std::vector<double> value;
+    net.jacobian(t.data(), start, column, value);
+    // The conducting links, from the free rows (a held row lists none).
+    std::vector<std::vector<Index>> links(n);
+    for (size_t e = 0; e < n; ++e)
+        for (auto p = static_cast<size_t>(start[e]) + 1; p < static_cast<size_t>(start[e + 1]); ++p)
+            if (value[p] != 0.0) {
+                links[e].push_back(column[p]);
+                links[static_cast<size_t>(column[p])].push_back(static_cast<Index>(e));
+            }
+    std::vector<unsigned char> seen(n, 0);
+    std::vector<Index> queue = held, free, slot(n, -1);
+    for (const Index e : held)
+        seen[static_cast<size_t>(e)] = 1;
+    for (size_t q = 0; q < queue.size(); ++q)
+        for (const Index o : links[static_cast<size_t>(queue[q])]) {
+            if (seen[static_cast<size_t>(o)]) continue;
+            seen[static_cast<size_t>(o)] = 1;
+            slot[static_cast<size_t>(o)] = static_cast<Index>(free.size());
+            free.push_back(o);
+            queue.push_back(o);
+        }
+    std::vector<double> rate(n);
+    Eigen::VectorXd b(static_cast<Eigen::Index>(free.size()));
+    for (int iteration = 0; iteration < 50; ++iteration) {
+        if (iteration > 0) net.jacobian(t.data(), start, column, value);
+        net.rhs(t.data(), rate.data());
+        std::vector<Eigen::Triplet<double>> entries;
+        for (size_t r = 0; r < free.size(); ++r) {
+            const auto e = static_cast<size_t>(free[r]);
+            b[static_cast<Eigen::Index>(r)] = -rate[e];
+            for (Index p = start[e]; p < start[e + 1]; ++p) {
+                const Index c = slot[static_cast<size_t>(column[static_cast<size_t>(p)])];
+                if (c >= 0 && value[static_cast<size_t>(p)] != 0.0)
+                    entries.emplace_back(static_cast<int>(r), static_cast<int>(c),
+                                         value[static_cast<size_t>(p)]);
+            }
+        }
+        Eigen::SparseMatrix<double> a(static_cast<Eigen::Index>(free.size()),
+                                      static_cast<Eigen::Index>(free.size()));
+        a.setFromTriplets(entries.begin(), entries.end());
+        Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(a);
+        if (lu.info() != Eigen::Success)
+            throw NumericalError("conduction test: the steady network's matrix is singular");
+        const Eigen::VectorXd dt = lu.solve(b);
+        double largest = 0.0;
+        for (size_t r = 0; r < free.size(); ++r) {
+            t[static_cast<size_t>(free[r])] += dt[static_cast<Eigen::Index>(r)];
+            largest = std::max(largest, std::abs(dt[static_cast<Eigen::Index>(r)]));
+        }
+        if (!(largest <= 1e-12 * span)) continue;
+        return t;
+    }
+    throw NumericalError("conduction test: Newton's method did not reach the steady state in 50 "
+                         "iterations (a conductivity table too steep?)");
+}
 
 ConductionResult virtual_conduction_test(const core::Body& bar, const Material& material,
                                          double ratio) {
@@ -25,12 +89,7 @@ ConductionResult virtual_conduction_test(const core::Body& bar, const Material& 
             t0[i] = cold, fixed.push_back(i);
     }
     net.set_fixed(fixed);
-    // Steady state: many diffusion times of the bar.
-    const double alpha =
-        material.conductivity(cold) / (material.density * material.heat_capacity(cold));
-    CvodeSolver cv(net, t0, 0.0, {1e-8, 1e-8, 1000000});
-    cv.advance(6.0 * height * height / alpha); // slowest mode decays as exp(-pi^2 alpha t / H^2)
-    const auto& t = cv.temperatures();
+    const std::vector<double> t = steady_state(net, t0, fixed, hot - cold);
     const auto& x = bar.elements.position;
 
     ConductionResult out;

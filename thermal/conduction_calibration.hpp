@@ -9,6 +9,17 @@
 
 namespace abrade::thermal {
 
+/// The steady state of the network with its elements `held` at their temperatures in
+/// `start`, by Newton's method on dT/dt = 0 (sparse LU) over the free elements a
+/// conducting path joins to a held one; the others (floaters, islands) keep their start,
+/// as no heat reaches them. The frozen-coefficient Jacobian is exact where dT/dt is zero
+/// (the Kirchhoff form's flows are linear in Phi, and the capacity's slope multiplies a
+/// zero flow), so a constant conductivity takes one solve and a table a few; converged
+/// when no element moves by more than 1e-12 of `span` (K). Throws NumericalError if
+/// the matrix is singular or 50 iterations do not converge.
+std::vector<double> steady_state(const ThermalNetwork& network, std::vector<double> start,
+                                 const std::vector<Index>& held, double span);
+
 struct ConductionResult {
     double conductivity = 0.0;      ///< W/mK, measured
     double profile_deviation = 0.0; ///< slice-mean T against the linear fit, / span

@@ -19,9 +19,13 @@ PackingParams small_half_sphere(std::uint64_t seed = 1) {
 }
 } // namespace
 
+// A thousand elements take every stage of the packing as three thousand do (the
+// statistics below want the larger body; determinism does not).
 TEST(Packing, SameSeedSameBodyBitForBit) {
-    const Body a = pack(small_half_sphere());
-    const Body b = pack(small_half_sphere());
+    PackingParams p = small_half_sphere();
+    p.target_count = 1000;
+    const Body a = pack(p);
+    const Body b = pack(p);
     ASSERT_EQ(a.elements.size(), b.elements.size());
     ASSERT_EQ(a.beams.size(), b.beams.size());
     EXPECT_EQ(std::memcmp(a.elements.position.data(), b.elements.position.data(),
@@ -30,7 +34,8 @@ TEST(Packing, SameSeedSameBodyBitForBit) {
     EXPECT_EQ(a.beams.i, b.beams.i);
     EXPECT_EQ(a.beams.j, b.beams.j);
     EXPECT_EQ(a.fingerprint, b.fingerprint);
-    const Body c = pack(small_half_sphere(2));
+    p.seed = 2;
+    const Body c = pack(p);
     EXPECT_NE(a.elements.position[0], c.elements.position[0]);
     EXPECT_NE(a.fingerprint, c.fingerprint);
 }

@@ -1,9 +1,9 @@
 abrade_test(verification_beams verification SOURCES test_beam_closed_form.cpp test_pair_friction.cpp
             test_dynamics_conservation.cpp test_tensile_calibration.cpp LIBS abrade_mechanics)
 abrade_test(verification_heat verification SOURCES test_heat_closed_form.cpp LIBS abrade_thermal)
-# Bulk conduction bars (~8,000 elements each): a minute in the main build, too slow
-# under the sanitizers, so the sanitizer build leaves them out (the conduction test
-# itself runs there on small bars, in verification_heat).
+# Bulk conduction bars (~8,000 elements each): 20 s a test in the main build, most of it
+# their packing, too slow under the sanitizers, so the sanitizer build leaves them out
+# (the conduction test itself runs there on small bars, in verification_heat).
 if(NOT ABRADE_SANITIZE)
   abrade_test(verification_heat_bars verification SOURCES test_thermal_calibration.cpp
               LIBS abrade_thermal)

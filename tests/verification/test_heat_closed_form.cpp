@@ -55,6 +55,41 @@ TEST(HeatClosedForm, SteadyBarLinearProfile) {
     }
 }
 
+// The conduction test's steady solve (Newton on dT/dt = 0) against the limit of the
+// transient it replaced: CVODE run six of the slowest diffusion times, where the slowest
+// mode has decayed by e^-59. A conductivity falling to 40 % over the span (a table, so
+// Newton iterates) and a capacity rising: every element within 1e-6 of the span.
+TEST(HeatClosedForm, SteadySolveIsTheTransientsLimit) {
+    const core::Body b = small_bar(1);
+    Material m;
+    m.conductivity = PropertyTable({kT0, kT0 + 100}, {37.0, 15.0});
+    m.heat_capacity = PropertyTable({kT0, kT0 + 100}, {780.0, 900.0});
+    ThermalNetwork net(b, m, kPublishedRatio);
+    const auto bottom = exposed_area(b, {"bottom"}), top = exposed_area(b, {"top"});
+    std::vector<double> t0(b.elements.size(), kT0 + 50);
+    std::vector<Index> held;
+    for (Index i = 0; i < b.elements.size(); ++i)
+        if (bottom[i] > 0 || top[i] > 0) {
+            t0[i] = bottom[i] > 0 ? kT0 + 100 : kT0;
+            held.push_back(i);
+        }
+    net.set_fixed(held);
+    const std::vector<double> steady = steady_state(net, t0, held, 100.0);
+    const double slowest = 15.0 / (m.density * 900.0), h = b.shape.size.z();
+    CvodeSolver cv(net, t0, 0.0, {1e-9, 1e-9, 1000000});
+    cv.advance(6.0 * h * h / slowest);
+    double worst = 0.0, spread = 0.0;
+    for (Index i = 0; i < b.elements.size(); ++i) {
+        worst = std::max(worst, std::abs(steady[i] - cv.temperatures()[i]));
+        spread = std::max(spread, std::abs(steady[i] - t0[i]));
+    }
+    std::printf("steady solve against CVODE at six diffusion times: largest difference %.2e K "
+                "(the field moved up to %.1f K)\n",
+                worst, spread);
+    EXPECT_LT(worst, 1e-6 * 100.0);
+    EXPECT_GT(spread, 10.0); // it solved something
+}
+
 TEST(HeatClosedForm, SemiInfiniteBodyUnderConstantFlux) {
     const double height = 180e-6, q = 2e8, t_end = 6e-5;
     const core::Body b = box(42e-6, 42e-6, height);

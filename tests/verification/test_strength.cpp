@@ -72,7 +72,8 @@ TEST(StrengthTests, CalibrateRefusesASampleThatHasNotBroken) {
 
 // run.stop_column ends a test to failure once the platen's force has fallen under half
 // its peak after the first break: the rows written are the run to t_end's first rows,
-// character for character, and its peak the same, at a fraction of the steps.
+// character for character, and its peak the same, at a fraction of the steps; its
+// checkpoint continues it to t_end.
 TEST(StrengthTests, StopsOnceBrokenWithThePeakOfTheWholeRun) {
     const std::string file = (source_dir() / "cases/verification/strength_tension.toml").string();
     const fs::path full = temp_dir("stop_full"), stop = temp_dir("stop_below_peak");
@@ -90,6 +91,12 @@ TEST(StrengthTests, StopsOnceBrokenWithThePeakOfTheWholeRun) {
     EXPECT_LT(std::abs(b["measures_final"]["top.force_z_sum"].get<double>()), 0.5 * peak);
     EXPECT_GT(b["broken_beams"].get<int>(), 0);
     EXPECT_FALSE(a.contains("stopped_below_peak"));
+    // Its checkpoint continues to t_end as if it had never stopped.
+    const fs::path on = temp_dir("stop_continued");
+    const auto c = run_abrade("run " + file + " -q -o " + on.string() + " --restart " +
+                              (stop / "checkpoint.h5").string());
+    ASSERT_EQ(c.exit_code, 0) << c.output;
+    EXPECT_EQ(read_file(on / "series.csv"), all);
 }
 
 // The tension case's platens are frictionless and their reaction is the beams' pull:
