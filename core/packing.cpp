@@ -2,6 +2,7 @@
 
 #include "core/neighbour_grid.hpp"
 #include "core/rng.hpp"
+#include "core/stop_signal.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -97,6 +98,9 @@ struct Relaxer {
         int n_positive = 0, it = 0;
         residual = forces();
         for (; it < max_iterations && residual > tolerance; ++it) {
+            // A large body packs for minutes: SIGINT / SIGTERM (when `abrade run`
+            // installed their handlers) must not wait for the run's loop.
+            if (const int sig = stop_requested()) throw StoppedBeforeRun(sig, "packing");
             double power = 0.0, vv = 0.0, ff = 0.0;
             for (size_t i = 0; i < n; ++i) {
                 power += f[i].dot(v[i]);

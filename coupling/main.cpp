@@ -121,6 +121,9 @@ int main(int argc, char** argv) {
             std::cout << abrade::coupling::describe_effects(effects_markdown);
         }
         return 0;
+    } catch (const abrade::core::StoppedBeforeRun& e) {
+        std::cerr << "abrade: " << e.what() << "\n";
+        return 128 + e.signal();
     } catch (const abrade::InputError& e) {
         std::cerr << "abrade: error: " << e.what() << "\n";
         return 2;

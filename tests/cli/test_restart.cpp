@@ -346,3 +346,36 @@ TEST(Restart, SigtermLeavesCheckpointAndResultsThatContinue) {
     EXPECT_EQ(summary(out)["status"], "completed");
     EXPECT_EQ(summary(out)["steps"].get<long>(), 10000);
 }
+
+// A large body packs for minutes before the run's loop, which keeps no state to
+// continue yet: SIGTERM there ends the process with 128 + 15, says so, and writes
+// nothing (it used to be recorded and honoured only after the packing, the settling
+// and the first coupling interval).
+TEST(Restart, SigtermWhilePackingStopsWithNothingWritten) {
+    const fs::path dir = temp_dir("sigterm_packing");
+    write_file(dir / "case.toml", "[body]\nshape = \"box\"\nsize = [\"1 mm\", \"1 mm\", \"1 mm\"]\n"
+                                  "element_count = 100000\n[effects]\nlist = [\"beams\"]\n"
+                                  "[run]\nt_end = 1e-9\n");
+    const fs::path out = dir / "out", log = dir / "stderr.txt";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        const std::string c = (dir / "case.toml").string(), o = out.string();
+        if (FILE* f = std::fopen(log.c_str(), "w")) dup2(fileno(f), STDERR_FILENO);
+        execl(ABRADE_EXE, ABRADE_EXE, "run", c.c_str(), "-q", "-o", o.c_str(),
+              static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // 100,000 elements take over a minute to pack on one thread; two seconds in, it is
+    // packing.
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+    EXPECT_NE(read_file(log).find("stopped by signal 15 while packing: nothing was written"),
+              std::string::npos)
+        << read_file(log);
+    EXPECT_FALSE(fs::exists(out));
+}
