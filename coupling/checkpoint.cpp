@@ -44,8 +44,6 @@ std::uint64_t body_hash(const core::Body& body) {
 CheckpointHeader read_checkpoint_header(const fs::path& file) {
     if (!fs::is_regular_file(file))
         throw InputError(file.string(), 0, "restart: no checkpoint file here");
-    // Keep HDF5 from printing its own error stack for a file that is not HDF5.
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     CheckpointHeader k;
     try {
         const H5Handle f = h5::open_file(file.string());

@@ -38,22 +38,51 @@ namespace {
 
 // The nearest existing folder on the way to dir must be writable, and dir itself
 // (if it exists) a writable folder. Checked before any work, creating nothing.
+// Whether a new file can be made in the folder. Permission bits do not bind root, so
+// it probes with a file that is removed at once.
+bool accepts_new_files(const fs::path& folder) {
+    const fs::path probe = folder / (".abrade_write_probe_" + std::to_string(getpid()));
+    const int fd =
+        fs::is_directory(folder) ? open(probe.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0600) : -1;
+    if (fd < 0) return false;
+    close(fd);
+    fs::remove(probe);
+    return true;
+}
+
 void check_writable(const fs::path& dir) {
     fs::path p = fs::absolute(dir);
     if (fs::exists(p) && !fs::is_directory(p))
         throw InputError(dir.string(), 0, "output path exists and is not a directory");
     while (!fs::exists(p) && p.has_parent_path() && p != p.parent_path())
         p = p.parent_path();
-    // Permission bits do not bind root, so probe with a file that is removed at once.
-    const fs::path probe = p / (".abrade_write_probe_" + std::to_string(getpid()));
-    const int fd =
-        fs::is_directory(p) ? open(probe.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0600) : -1;
-    if (fd < 0)
+    if (!accepts_new_files(p))
         throw InputError(dir.string(), 0,
                          "output directory cannot be written (" + p.string() +
                              (fs::is_directory(p) ? " refuses new files)" : " is not a folder)"));
-    close(fd);
-    fs::remove(probe);
+}
+
+// body.file: the body it holds, or none when it holds another (or does not exist yet);
+// then the body is packed and saved there, so its folder must take it, which is
+// checked before the packing's minutes rather than after them.
+std::optional<core::Body> body_from_file(const core::CaseFile& c, const fs::path& file,
+                                         std::uint64_t fingerprint) {
+    std::optional<core::Body> body;
+    try {
+        body = viz::load_body(file, fingerprint);
+    } catch (const std::runtime_error& e) {
+        c.fail("body.file", file.string() + " cannot be read as a body (" + e.what() +
+                                "); remove it and the body is packed and saved there anew");
+    }
+    if (body) return body;
+    const fs::path folder = fs::absolute(file).parent_path();
+    if (!fs::is_directory(folder))
+        c.fail("body.file",
+               "the folder " + folder.string() + " does not exist: the packed body is saved there");
+    if (!accepts_new_files(folder))
+        c.fail("body.file", "the folder " + folder.string() +
+                                " refuses new files: the packed body is saved there");
+    return body;
 }
 
 fs::path results_dir(const RunOptions& o, const core::CaseFile& c) {
@@ -185,7 +214,7 @@ RunResult run_case(const RunOptions& options) {
     const std::string body_file = c.string("body.file");
     const fs::path body_path = body_file.empty() ? fs::path() : c.dir() / body_file;
     const std::uint64_t fp = core::fingerprint(prep.packing);
-    if (auto loaded = body_path.empty() ? std::nullopt : viz::load_body(body_path, fp)) {
+    if (auto loaded = body_path.empty() ? std::nullopt : body_from_file(c, body_path, fp)) {
         body = std::move(*loaded);
         body.shape = prep.packing.shape;
         core::measure_packing(body);

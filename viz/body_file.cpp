@@ -49,6 +49,20 @@ std::optional<core::Body> load_body(const std::filesystem::path& file, std::uint
     body.beams.i.assign(bi.begin(), bi.end());
     body.beams.j.assign(bj.begin(), bj.end());
     body.beams.length0 = h5::read_doubles(f, "beam_length0");
+    // A file damaged past its header must not index out of the body.
+    const size_t n = body.elements.radius.size();
+    if (pos.size() != 3 * n) throw std::runtime_error("its positions do not match its radii");
+    if (bj.size() != bi.size() || body.beams.length0.size() != bi.size())
+        throw std::runtime_error("its beams' ends and lengths differ in number");
+    for (size_t i = 0; i < n; ++i)
+        if (!(body.elements.radius[i] > 0) || !body.elements.position[i].allFinite())
+            throw std::runtime_error("element " + std::to_string(i) +
+                                     " has no positive radius or a non-finite position");
+    for (size_t k = 0; k < bi.size(); ++k)
+        if (bi[k] < 0 || bj[k] <= bi[k] || static_cast<size_t>(bj[k]) >= n ||
+            !(body.beams.length0[k] > 0))
+            throw std::runtime_error("beam " + std::to_string(k) + " does not join two of its " +
+                                     std::to_string(n) + " elements");
     body.report.iterations = static_cast<int>(h5::get_attr(f, "iterations"));
     body.report.residual_force = h5::get_attr(f, "residual_force");
     body.report.wall_s = h5::get_attr(f, "pack_wall_s");

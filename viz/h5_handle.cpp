@@ -9,6 +9,9 @@ H5Handle create_file(const std::string& path) {
             "creating " + path};
 }
 H5Handle open_file(const std::string& path) {
+    // A file that is not HDF5, or is truncated, is reported by the exception: keep
+    // HDF5 from printing its own error stack first.
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return {H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "opening " + path};
 }
 H5Handle create_group(hid_t parent, const std::string& name) {
