@@ -1,6 +1,7 @@
 #include "coupling/mechanics_stage.hpp"
 
 #include "core/errors.hpp"
+#include "core/stop_signal.hpp"
 #include "mechanics/integrator.hpp"
 #include "thermal/contact_radius.hpp"
 
@@ -229,8 +230,10 @@ void MechanicsStage::start(const std::vector<unsigned char>& third) {
     forces(third);
 }
 
-MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>& third,
-                                               const std::function<void()>& tear_off) {
+MechanicsStage::Settled
+MechanicsStage::settle(const std::vector<unsigned char>& third,
+                       const std::function<void()>& tear_off,
+                       const std::function<void(double, const std::string&)>& progress) {
     const auto t0 = std::chrono::steady_clock::now();
     const Settling& p = *settling;
     const std::vector<Vec3> full = load;
@@ -279,6 +282,17 @@ MechanicsStage::Settled MechanicsStage::settle(const std::vector<unsigned char>&
             reaction += each[w] * laws.plane->planes[w].normal;
         r = {k, t, 0.0, -reaction.dot(total) / (magnitude * magnitude),
              (total + reaction).norm() / magnitude};
+        // A stiff scene settles for hours: a stop signal must not wait for it.
+        if (const int sig = core::stop_requested())
+            throw core::StoppedBeforeRun(sig, "settling",
+                                         "the run had not started, so there is no checkpoint");
+        if (progress) {
+            std::ostringstream os;
+            os.precision(3);
+            os << "t = " << t * 1e6 << " us, " << k << " steps, workpiece " << 100 * r.share
+               << " % of the load";
+            progress(std::min(1.0, t / p.max_time), os.str());
+        }
         if (t >= p.ramp_time && r.residual < p.tolerance && r.share >= p.share) break;
         if (t > p.max_time) {
             std::ostringstream os;

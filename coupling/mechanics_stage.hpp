@@ -81,7 +81,10 @@ class MechanicsStage final : public core::StateOwner {
     /// Effect settling, after start(): returns how it went; throws NumericalError when
     /// the body is not settled by settling->max_time. tear_off, when given, runs
     /// after every step (settle.failure).
-    Settled settle(const std::vector<unsigned char>& third, const std::function<void()>& tear_off);
+    /// progress is told the fraction of settle.max_time gone and the load's share on
+    /// the workpieces at each check; a stop signal there throws core::StoppedBeforeRun.
+    Settled settle(const std::vector<unsigned char>& third, const std::function<void()>& tear_off,
+                   const std::function<void(double, const std::string&)>& progress);
     /// After the start's temperatures set the beams (thermal_expansion: a body off its
     /// reference temperature starts with strained beams): their energy counts as held
     /// at the start.

@@ -282,6 +282,12 @@ RunResult run_case(const RunOptions& options) {
             if (scene->mech) stage_s["mechanics"] = measures["mechanics_wall_s"];
             if (scene->heat) stage_s["thermal_solve"] = scene->heat->wall_s();
         }
+    } catch (const core::StoppedBeforeRun& e) {
+        s["status"] = "stopped";
+        s["error"] = e.what();
+        s["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        write_json_atomically(s, prep.out / "summary.json");
+        throw;
     } catch (const NumericalError& e) {
         // What was written stays; the summary says why the run stopped.
         s["status"] = "numerical_failure";

@@ -126,6 +126,24 @@ void publish(Scene& s) {
     s.output.series = core::SeriesTable(std::move(cols));
 }
 
+// A time step so short that the run cannot end in reasonable time (a stiffness with a
+// typo: contact.stiffness 1e20 steps 4e-16 s, 1.2e11 steps for 0.05 ms) is said before
+// it starts; the settling and the loop show their pace only once they run.
+void step_count_warning(Scene& s) {
+    double steps = static_cast<double>(s.n_steps);
+    if (s.mech->settling) steps += s.mech->settling->max_time / s.dt;
+    const double work = steps * static_cast<double>(s.body.elements.size());
+    if (work <= 1e11) return;
+    std::ostringstream os;
+    os.precision(3);
+    os << "the run takes up to " << steps << " steps of " << s.dt << " s"
+       << (s.mech->settling ? " (settle.max_time included)" : "") << " on "
+       << s.body.elements.size() << " elements, " << work
+       << " element-steps (the main job's 2.8e8 take about 25 s on two cores): the "
+          "stiffest contact or beam sets the step";
+    s.warnings.push_back(os.str());
+}
+
 // The explicit heat solver steps at a fraction of the network's stability limit: a stiff
 // network (a large convection_h, tiny elements) makes it take that many steps in each
 // interval, where CVODE's implicit steps would not (a convection_h of 1e12 in the main job
@@ -237,6 +255,7 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
                              " steps) is not shorter than the run (" + std::to_string(s.n_steps) +
                              " steps): the heat and the mechanics exchange only at its end");
     if (s.heat) explicit_cost_warning(s);
+    if (s.mech) step_count_warning(s);
     if (const double dt_out = c.real("run.output_interval"); s.mech && dt_out < s.dt) {
         std::ostringstream os;
         os << "run.output_interval (" << dt_out << " s) is below the time step (" << s.dt

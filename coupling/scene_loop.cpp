@@ -209,7 +209,9 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
             std::function<void()> tear;
             if (s.failure && s.mech->settling->failure)
                 tear = [&s] { s.wear->tear_off(*s.mech->beams, s.mech->s.fixed, 0.0); };
-            const auto r = s.mech->settle(s.wear->third(), tear);
+            const auto r = s.mech->settle(
+                s.wear->third(), tear,
+                [&settling](double f, const std::string& text) { settling.update(f, text); });
             std::ostringstream os;
             os << "(" << r.steps << " steps, workpiece " << 100 * r.share << " % of the load)";
             settling.done(os.str());

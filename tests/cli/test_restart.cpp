@@ -347,6 +347,31 @@ TEST(Restart, SigtermLeavesCheckpointAndResultsThatContinue) {
     EXPECT_EQ(summary(out)["steps"].get<long>(), 10000);
 }
 
+namespace {
+// `abrade run CASE -q -o OUT ARGS...`, sent SIGTERM after `wait`; its exit code (-1
+// when it did not exit), its stderr in `log`.
+int run_and_stop(const fs::path& case_file, const fs::path& out, const fs::path& log,
+                 std::vector<std::string> args, std::chrono::seconds wait) {
+    args.insert(args.begin(), {ABRADE_EXE, "run", case_file.string(), "-q", "-o", out.string()});
+    const pid_t pid = fork();
+    if (pid < 0) return -1;
+    if (pid == 0) {
+        if (FILE* f = std::fopen(log.c_str(), "w")) dup2(fileno(f), STDERR_FILENO);
+        std::vector<char*> argv;
+        for (std::string& a : args)
+            argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(ABRADE_EXE, argv.data());
+        _exit(127);
+    }
+    std::this_thread::sleep_for(wait);
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+} // namespace
+
 // A large body packs for minutes before the run's loop, which keeps no state to
 // continue yet: SIGTERM there ends the process with 128 + 15, says so, and writes
 // nothing (it used to be recorded and honoured only after the packing, the settling
@@ -357,25 +382,27 @@ TEST(Restart, SigtermWhilePackingStopsWithNothingWritten) {
                                   "element_count = 100000\n[effects]\nlist = [\"beams\"]\n"
                                   "[run]\nt_end = 1e-9\n");
     const fs::path out = dir / "out", log = dir / "stderr.txt";
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        const std::string c = (dir / "case.toml").string(), o = out.string();
-        if (FILE* f = std::fopen(log.c_str(), "w")) dup2(fileno(f), STDERR_FILENO);
-        execl(ABRADE_EXE, ABRADE_EXE, "run", c.c_str(), "-q", "-o", o.c_str(),
-              static_cast<char*>(nullptr));
-        _exit(127);
-    }
     // 100,000 elements take over a minute to pack on one thread; two seconds in, it is
     // packing.
-    std::this_thread::sleep_for(std::chrono::seconds(2));
-    kill(pid, SIGTERM);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+    EXPECT_EQ(run_and_stop(dir / "case.toml", out, log, {}, std::chrono::seconds(2)),
+              128 + SIGTERM);
     EXPECT_NE(read_file(log).find("stopped by signal 15 while packing: nothing was written"),
               std::string::npos)
         << read_file(log);
     EXPECT_FALSE(fs::exists(out));
+}
+
+// The settling keeps no checkpoint either: a signal there ends the process with 128 + 15
+// and a summary that says so (it waited for the settling to end; a stiff contact can
+// make that months: StabilitySuite.AStepTooShortToEndIsSaidAtSetup).
+TEST(Restart, SigtermWhileSettlingStopsWithASummary) {
+    const fs::path dir = temp_dir("sigterm_settling"), out = dir / "out";
+    EXPECT_EQ(run_and_stop(source_dir() / "cases/grain_coupled_wfa.toml", out, dir / "stderr.txt",
+                           {"--set", "output.vtk=false", "--set", "contact.stiffness=1e20"},
+                           std::chrono::seconds(3)),
+              128 + SIGTERM);
+    const auto s = summary(out);
+    EXPECT_EQ(s["status"], "stopped");
+    EXPECT_NE(s["error"].get<std::string>().find("while settling"), std::string::npos) << s;
+    EXPECT_FALSE(fs::exists(out / "checkpoint.h5"));
 }

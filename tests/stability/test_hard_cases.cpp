@@ -342,3 +342,28 @@ TEST(StabilitySuite, NanInTheStateIsCaughtInItsStep) {
     const auto f = h5::open_file((dir / "results.h5").string());
     EXPECT_GE(h5::read_doubles(f, "series/time").size(), 1u);
 }
+
+// A contact stiffness with a typo (1e20 N/m) steps 4e-16 s: the main job would settle
+// for months without a word. The step count is said at setup (and the settling shows
+// its pace, and stops on a signal: Restart.SigtermWhileSettling...); here settle.max_time
+// ends it at once, with exit 3.
+TEST(StabilitySuite, AStepTooShortToEndIsSaidAtSetup) {
+    CaseRun run;
+    run.dir = temp_dir("stab_short_step");
+    run.r = run_abrade("run " + (source_dir() / "cases/grain_coupled_wfa.toml").string() +
+                       " -q -o " + run.dir.string() +
+                       " --set output.vtk=false --set contact.stiffness=1e20"
+                       " --set settle.max_time=1e-13");
+    EXPECT_EQ(run.r.exit_code, 3) << run.r.output;
+    EXPECT_NE(run.r.output.find("element-steps (the main job's"), std::string::npos)
+        << run.r.output;
+    run.summary = json::parse(read_file(run.dir / "summary.json"));
+    const auto& w = run.summary["warnings"];
+    EXPECT_TRUE(std::any_of(w.begin(), w.end(), [](const json& s) {
+        return s.get<std::string>().find("element-steps") != std::string::npos;
+    })) << w;
+    // The main job itself is far from it.
+    const CaseRun main = run_case("../grain_coupled_wfa", "--set run.t_end=1e-30 "
+                                                          "--set output.vtk=false");
+    EXPECT_EQ(main.r.output.find("element-steps"), std::string::npos) << main.r.output;
+}
