@@ -11,12 +11,22 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DABRADE_SANITIZE=ON 
 cmake --build build-asan -j"$(nproc)" >/dev/null
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Three tests are left out here, each half a minute or more under the sanitizers, that
-# repeat on a larger or longer scale what shorter tests in this run already take through
-# the same code: the folded step on the main job
-# (Determinism.OneAndTwoThreadsGiveIdenticalResults takes the threads' paths), the
-# tensile test on five cube sizes (TensileTest.LinearInMicroModulus) and a bar's
-# expansion in a steady gradient over 5 us of steps (ThermalExpansion's heated face
-# conducts and expands through the same code). The main build runs all three.
+# Tests left out here, each 10 s to minutes under the sanitizers, that repeat on a
+# larger or longer scale what shorter tests in this run already take through the same
+# code (the sanitizers look for memory and undefined behaviour, which a code path shows
+# at any size; the main build runs them all):
+#  - the folded step on the main job (Determinism.OneAndTwoThreadsGiveIdenticalResults
+#    takes the threads' paths);
+#  - the tensile test on five cube sizes and the calibration on two
+#    (TensileTest.LinearInMicroModulus, Calibration.AluminaAt20And650C);
+#  - a bar's expansion in a steady gradient over 5 us of steps (ThermalExpansion's
+#    heated face conducts and expands through the same code);
+#  - three statistics of a 3,000-element packing (Packing.SameSeedSameBodyBitForBit
+#    packs, Packing.AfterFloaterEliminationEveryElementHasItsBeams bonds floaters).
+left_out="Determinism.FoldedStepMatchesTheGeneralStep|TensileTest.ConvergesWithSampleSize"
+left_out+="|Calibration.CalibratedValuesAgainstSampleSize"
+left_out+="|ThermalExpansion.LinearGradientIsTakenWithoutStress"
+left_out+="|Packing.DenseRandomAndSmallOverlaps|Packing.RadiiStayInTheDispersion"
+left_out+="|Packing.IsotropicBeamDirections"
 ctest --test-dir build-asan -j"$(nproc)" -L "unit|verification" --output-on-failure --timeout 1500 \
-      -E "^(Determinism.FoldedStepMatchesTheGeneralStep|TensileTest.ConvergesWithSampleSize|ThermalExpansion.LinearGradientIsTakenWithoutStress)$"
+      -E "^(${left_out})$"
