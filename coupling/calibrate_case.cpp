@@ -201,6 +201,10 @@ nlohmann::json calibrate_conduction(const RunOptions& options, const Prepared& p
 nlohmann::json calibrate_strength(const RunOptions& options, const Prepared& prep,
                                   core::Progress& tests) {
     const core::CaseFile& c = prep.c;
+    // (`abrade run` may run the case without failure, for its elastic part.)
+    if (!std::binary_search(prep.effects.begin(), prep.effects.end(), "failure"))
+        c.fail("effects.list", "calibration.test = \"strength\" breaks its sample: the case "
+                               "lists no effect failure");
     const std::string platen = measure(c, "platen", "force");
     const std::string column = platen + ".force_z_sum";
     const std::vector<double> temps = c.reals("calibration.strength_temperatures");

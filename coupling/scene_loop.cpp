@@ -300,7 +300,7 @@ nlohmann::json run_scene(Scene& s, const SceneIo& io) {
                 checkpoint();
                 next_ckpt = (std::floor(t / ckpt_dt) + 1) * ckpt_dt;
             }
-            if (stopped || rest || fell_now || (fell && boundary)) break;
+            if (stopped || rest || (fell && boundary)) break;
         }
     } catch (const NumericalError&) {
         // What the run had stays readable: the series so far goes into results.h5.

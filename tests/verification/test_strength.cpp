@@ -70,6 +70,21 @@ TEST(StrengthTests, CalibrateRefusesASampleThatHasNotBroken) {
     EXPECT_NE(r.output.find("it has not broken; raise run.t_end"), std::string::npos) << r.output;
 }
 
+// Without effect failure nothing breaks: refused before any trial, at effects.list (the
+// case itself may run so, for its elastic part: the next test).
+TEST(StrengthTests, CalibrateRefusesACaseWithoutFailure) {
+    const fs::path file = source_dir() / "cases/verification/strength_tension.toml";
+    const fs::path out = temp_dir("calibrate_without_failure");
+    const auto r = run_abrade("calibrate " + file.string() + " -q -o " + out.string() +
+                              " --set 'effects.list=[\"beams\"]'");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("key 'effects.list': calibration.test = \"strength\" breaks its "
+                            "sample: the case lists no effect failure"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out / "test_1"));
+}
+
 // run.stop_column ends a test to failure once the platen's force has fallen under half
 // its peak after the first break: the rows written are the run to t_end's first rows,
 // character for character, and its peak the same, at a fraction of the steps; its
