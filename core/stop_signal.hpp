@@ -2,8 +2,8 @@
 // SIGINT and SIGTERM ask a run to stop: the handler only records the signal; the
 // run loop polls it, finishes the step (and the coupling interval), writes a
 // checkpoint and its results, and exits with 128 + the signal number; the packing and
-// the settling poll it too and throw StoppedBeforeRun. A second signal falls through to the default
-// action and ends the process at once.
+// the settling poll it too and throw StoppedBeforeRun. A second signal falls through
+// to the default action and ends the process at once.
 #include <stdexcept>
 #include <string>
 

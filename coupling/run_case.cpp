@@ -36,8 +36,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The nearest existing folder on the way to dir must be writable, and dir itself
-// (if it exists) a writable folder. Checked before any work, creating nothing.
 // Whether a new file can be made in the folder. Permission bits do not bind root, so
 // it probes with a file that is removed at once.
 bool accepts_new_files(const fs::path& folder) {
@@ -50,6 +48,8 @@ bool accepts_new_files(const fs::path& folder) {
     return true;
 }
 
+// The nearest existing folder on the way to dir must be writable, and dir itself
+// (if it exists) a writable folder. Checked before any work, creating nothing.
 void check_writable(const fs::path& dir) {
     fs::path p = fs::absolute(dir);
     if (fs::exists(p) && !fs::is_directory(p))

@@ -64,8 +64,7 @@ std::vector<double> steady_state(const ThermalNetwork& net, std::vector<double> 
             t[static_cast<size_t>(free[r])] += dt[static_cast<Eigen::Index>(r)];
             largest = std::max(largest, std::abs(dt[static_cast<Eigen::Index>(r)]));
         }
-        if (!(largest <= 1e-12 * span)) continue;
-        return t;
+        if (largest <= 1e-12 * span) return t;
     }
     throw NumericalError("conduction test: Newton's method did not reach the steady state in 50 "
                          "iterations (a conductivity table too steep?)");

@@ -4,14 +4,21 @@
 
 namespace abrade::viz::h5 {
 
+namespace {
+// A file that is not HDF5, is truncated or cannot be made is reported by the handle's
+// exception: HDF5 is kept from printing its own error stack first.
+void quiet() {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+} // namespace
+
 H5Handle create_file(const std::string& path) {
+    quiet();
     return {H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
             "creating " + path};
 }
 H5Handle open_file(const std::string& path) {
-    // A file that is not HDF5, or is truncated, is reported by the exception: keep
-    // HDF5 from printing its own error stack first.
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    quiet();
     return {H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "opening " + path};
 }
 H5Handle create_group(hid_t parent, const std::string& name) {
