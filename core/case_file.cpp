@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -43,9 +44,23 @@ std::string units_for(const std::string& si) {
     return it == names.end() ? "" : it->second;
 }
 
+// What a value is, in the words of an error message ("got 1.5", "got a list").
 std::string type_name(const TomlValue& v) {
     std::ostringstream os;
-    os << v.type();
+    if (v.is_floating())
+        os << std::setprecision(17) << v.as_floating();
+    else if (v.is_integer())
+        os << v.as_integer();
+    else if (v.is_boolean())
+        os << (v.as_boolean() ? "true" : "false");
+    else if (v.is_string())
+        os << '"' << v.as_string().str << '"';
+    else if (v.is_array())
+        os << "a list";
+    else if (v.is_table())
+        os << "a table";
+    else
+        os << "a date or time";
     return os.str();
 }
 
@@ -109,7 +124,7 @@ struct Converter {
                      (units.empty() ? "" : " (or a string with a unit: " + units + ")") +
                      ", got \"" + s + "\"");
         }
-        fail(line_of(v), "expected a number (" + spec.unit + "), got a " + type_name(v));
+        fail(line_of(v), "expected a number (" + spec.unit + "), got " + type_name(v));
     }
     void check_range(double x, int line) const {
         if (spec.allow_infinite && x == std::numeric_limits<double>::infinity()) return;
@@ -144,23 +159,23 @@ struct Converter {
             break;
         }
         case KeyType::Integer: {
-            if (!v.is_integer()) fail(out.line, "expected an integer, got a " + type_name(v));
+            if (!v.is_integer()) fail(out.line, "expected an integer, got " + type_name(v));
             const double x = static_cast<double>(v.as_integer());
             check_range(x, out.line);
             out.reals = {x};
             break;
         }
         case KeyType::Boolean:
-            if (!v.is_boolean()) fail(out.line, "expected true or false, got a " + type_name(v));
+            if (!v.is_boolean()) fail(out.line, "expected true or false, got " + type_name(v));
             out.flag = v.as_boolean();
             break;
         case KeyType::String:
-            if (!v.is_string()) fail(out.line, "expected a string, got a " + type_name(v));
+            if (!v.is_string()) fail(out.line, "expected a string, got " + type_name(v));
             check_choice(v.as_string(), out.line);
             out.strings = {v.as_string()};
             break;
         case KeyType::RealList:
-            if (!v.is_array()) fail(out.line, "expected a list of numbers, got a " + type_name(v));
+            if (!v.is_array()) fail(out.line, "expected a list of numbers, got " + type_name(v));
             for (const auto& item : v.as_array()) {
                 const double x = number(item);
                 check_range(x, line_of(item) > 0 ? line_of(item) : out.line);
@@ -168,7 +183,7 @@ struct Converter {
             }
             break;
         case KeyType::StringList:
-            if (!v.is_array()) fail(out.line, "expected a list of strings, got a " + type_name(v));
+            if (!v.is_array()) fail(out.line, "expected a list of strings, got " + type_name(v));
             for (const auto& item : v.as_array()) {
                 if (!item.is_string()) fail(out.line, "expected strings in the list");
                 check_choice(item.as_string(), out.line);
@@ -367,8 +382,9 @@ int CaseFile::line(const std::string& path) const {
 
 void CaseFile::fail(const std::string& path, const std::string& what) const {
     const auto it = values_.find(path);
-    const std::string source = it == values_.end() ? file_ : it->second.source;
-    throw InputError(source, line(path), "key '" + path + "': " + what);
+    if (it == values_.end())
+        throw InputError(file_, 0, "key '" + path + "' (its default): " + what);
+    throw InputError(it->second.source, it->second.line, "key '" + path + "': " + what);
 }
 
 std::vector<std::string> CaseFile::names(const std::string& table) const {

@@ -17,7 +17,9 @@ class InputError : public std::runtime_error {
   private:
     static std::string format(const std::string& file, int line, const std::string& what) {
         if (file.empty()) return what;
-        return file + ":" + (line > 0 ? std::to_string(line) : std::string("?")) + ": " + what;
+        // A --set override is one line of its own: its line number says nothing.
+        if (line <= 0 || file.rfind("--set ", 0) == 0) return file + ": " + what;
+        return file + ":" + std::to_string(line) + ": " + what;
     }
     std::string file_;
     int line_;

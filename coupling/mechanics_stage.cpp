@@ -269,6 +269,11 @@ MechanicsStage::settle(const std::vector<unsigned char>& third,
         descent_after(k);
         try {
             guard.check(k, t, k % 10 == 0, s, load, beams.get(), power_in());
+            // The deepest overlap at each check (the run's watch keeps the largest).
+            if (k % p.check_interval == 0) {
+                const WearContacts::Stored st = contacts->stored(s, beams.get());
+                watch->note_depth(st.depth, st.i, st.j, k, t);
+            }
         } catch (const NumericalError& e) {
             throw NumericalError(std::string("settling: ") + e.what());
         }
@@ -438,6 +443,13 @@ double MechanicsStage::power_in() const {
 void MechanicsStage::after_step(long step, double t, const std::vector<unsigned char>& third) {
     const bool energy = step % 10 == 0 || step == n_steps;
     const double strain = watch->check(step, t, energy, s, load, beams.get(), power_in());
+    // The contacts' stored energy and deepest overlap: with a plane at every energy
+    // check (the grain's ratio below needs the energy), else every hundredth step.
+    WearContacts::Stored stored;
+    if (energy && (laws.plane || (laws.pairs && step % 100 == 0))) {
+        stored = contacts->stored(s, beams.get());
+        watch->note_depth(stored.depth, stored.i, stored.j, step, t);
+    }
     // A grain on a workpiece: its own motion apart from the third body's.
     if (energy && laws.plane) {
         double grain = 0.0, torn = 0.0, mass = 0.0;
@@ -461,7 +473,7 @@ void MechanicsStage::after_step(long step, double t, const std::vector<unsigned 
             grain += along;
             rigid += along;
         }
-        watch->note_grain(grain, rigid, strain + contacts->stored_energy(s, beams.get()), torn);
+        watch->note_grain(grain, rigid, strain + stored.energy, torn);
     }
     escape->apply(s);
     if (pilot_) pilot_->tick();
@@ -533,6 +545,7 @@ std::vector<core::StateOwner*> MechanicsStage::owners() {
 void MechanicsStage::add_measures(nlohmann::json& m) const {
     m["escaped_elements"] = escape->count();
     m["escaped_kinetic_energy_J"] = escape->energy();
+    if (laws.plane || laws.pairs) m["contact_depth_max"] = watch->contact_depth_max();
     m["contact_energy_at_start_J"] = watch->stored_at_start() - beam_energy0_;
     if (strained_ || beam_energy0_ > 0) m["beam_energy_at_start_J"] = beam_energy0_;
     m["dt_s"] = dt;

@@ -198,6 +198,14 @@ std::vector<std::string> result_warnings(const nlohmann::json& s, const core::Ca
               "use thermal.solver = \"explicit\"";
         out.push_back(os.str());
     }
+    // Contacts deeper than a linear law means (the energy watch said so when it came).
+    if (s.contains("contact_depth_max") && s["contact_depth_max"] >= 0.5) {
+        std::ostringstream os;
+        os << "contact_depth_max " << s["contact_depth_max"].get<double>()
+           << ": an overlap past half an element's radius, where a linear contact is meant for "
+              "small ones (the shipped cases stay under 0.2); raise contact.stiffness";
+        out.push_back(os.str());
+    }
     return out;
 }
 

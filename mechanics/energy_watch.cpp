@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iostream>
 #include <sstream>
 
 namespace abrade::mechanics {
@@ -95,6 +96,27 @@ void EnergyWatch::note_grain(double kinetic, double rigid, double elastic, doubl
     third_ke_max_ = std::max(third_ke_max_, third_kinetic);
 }
 
+void EnergyWatch::note_depth(double depth, Index i, Index j, long step, double t) {
+    const bool first_deep = depth >= 0.5 * kDepthLimit && depth_max_ < 0.5 * kDepthLimit;
+    depth_max_ = std::max(depth_max_, depth);
+    if (depth < 0.5 * kDepthLimit) return;
+    std::ostringstream os;
+    os << "element " << i << " overlaps "
+       << (j < 0 ? std::string("the workpiece") : "element " + std::to_string(j)) << " by " << depth
+       << " of " << (j < 0 ? "its" : "the smaller") << " radius at t = " << t << " s (step " << step
+       << ")";
+    const std::string where = os.str();
+    const char* why = "the contacts are too soft for the forces or speeds on them (an overlap "
+                      "is about a force over contact.stiffness, or a closing speed times sqrt(mass "
+                      "/ contact.stiffness)): raise contact.stiffness, or lower the load or the "
+                      "speeds";
+    if (depth >= kDepthLimit)
+        throw NumericalError("contact overlap past its meaning: " + where + "; " + why);
+    if (first_deep)
+        std::cerr << "abrade: warning: " << where << ", where a linear contact is meant for "
+                  << "small overlaps; " << why << "\n";
+}
+
 std::pair<double, double> EnergyWatch::take_grain_window() {
     const std::pair<double, double> w{grain_window_, internal_window_};
     grain_window_ = internal_window_ = 0.0;
@@ -111,6 +133,7 @@ void EnergyWatch::save(core::StateWriter& out) const {
     out.real("third_body_kinetic_max", third_ke_max_);
     out.real("grain_window", grain_window_);
     out.real("grain_internal_window", internal_window_);
+    out.real("contact_depth_max", depth_max_);
 }
 
 void EnergyWatch::restore(const core::StateReader& in) {
@@ -123,6 +146,7 @@ void EnergyWatch::restore(const core::StateReader& in) {
     third_ke_max_ = in.real("third_body_kinetic_max");
     grain_window_ = in.real("grain_window");
     internal_window_ = in.real("grain_internal_window");
+    depth_max_ = in.real("contact_depth_max");
 }
 
 } // namespace abrade::mechanics

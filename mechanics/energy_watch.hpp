@@ -38,6 +38,14 @@ class EnergyWatch final : public core::StateOwner {
     /// The same without the centre of mass's motion: the grain's internal dynamics.
     double grain_internal_kinetic_to_elastic_max() const { return internal_ratio_max_; }
     double third_body_kinetic_max() const { return third_ke_max_; }
+    /// The contacts' deepest overlap now, over the smaller radius (a plane: j = -1;
+    /// WearContacts::stored), at an energy check. From kDepthLimit on the contact has
+    /// no meaning left (an element's centre at the plane, or in another element): the
+    /// run stops with NumericalError naming the element and what to change; from
+    /// half of it stderr is warned once.
+    void note_depth(double depth, Index i, Index j, long step, double t);
+    static constexpr double kDepthLimit = 1.0;
+    double contact_depth_max() const { return depth_max_; }
     /// The grain's two ratios, the largest since the last call (for a series row);
     /// they start again from zero.
     std::pair<double, double> take_grain_window();
@@ -57,7 +65,7 @@ class EnergyWatch final : public core::StateOwner {
     CriticalStep crit_;
     double work_ = 0.0, last_energy_ = kInf, stored0_ = 0.0, ke_ratio_max_ = 0.0;
     double grain_ratio_max_ = 0.0, internal_ratio_max_ = 0.0, third_ke_max_ = 0.0;
-    double grain_window_ = 0.0, internal_window_ = 0.0;
+    double grain_window_ = 0.0, internal_window_ = 0.0, depth_max_ = 0.0;
     std::string unbooked_;
 };
 

@@ -812,20 +812,32 @@ double WearContacts::elastic_energy(const ElementState& s, const CohesiveBeams* 
 }
 
 double WearContacts::stored_energy(const ElementState& s, const CohesiveBeams* beams) const {
+    return stored(s, beams).energy;
+}
+
+WearContacts::Stored WearContacts::stored(const ElementState& s, const CohesiveBeams* beams) const {
     const double k = laws_.normal.stiffness;
-    double e = 0.0;
+    Stored out;
+    const auto deeper = [&out](double depth, Index i, Index j) {
+        if (depth > out.depth) out.depth = depth, out.i = i, out.j = j;
+    };
     if (laws_.plane)
         for (const Workpiece& w : laws_.plane->planes)
             for (Index i = 0; i < s.size(); ++i) {
                 const double overlap = -w.gap(s.x[i], radius_[i]);
-                if (overlap > 0 && !removed(s.fixed[i])) e += 0.5 * k * overlap * overlap;
+                if (overlap > 0 && !removed(s.fixed[i])) {
+                    out.energy += 0.5 * k * overlap * overlap;
+                    deeper(overlap / radius_[i], i, -1);
+                }
             }
-    for (const Touch& t : touching_pairs(s, beams))
-        e += 0.5 * k * t.overlap * t.overlap;
+    for (const Touch& t : touching_pairs(s, beams)) {
+        out.energy += 0.5 * k * t.overlap * t.overlap;
+        deeper(t.overlap / std::min(radius_[t.i], radius_[t.j]), t.i, t.j);
+    }
     if (laws_.pair_friction)
         for (const Shear& sh : shears())
-            e += 0.5 * laws_.pair_friction->stiffness * sh.stretch.squaredNorm();
-    return e;
+            out.energy += 0.5 * laws_.pair_friction->stiffness * sh.stretch.squaredNorm();
+    return out;
 }
 
 std::vector<WearContacts::Touch> WearContacts::touching_pairs(const ElementState& s,

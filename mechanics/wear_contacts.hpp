@@ -87,6 +87,15 @@ class WearContacts final : public core::StateOwner {
     /// The same against the list as it stands (valid after add_forces at these
     /// positions): leaves the list, and so the run, untouched.
     double stored_energy(const ElementState& s, const CohesiveBeams* beams) const;
+    /// The stored energy and, in the same pass, the deepest overlap: over the smaller
+    /// radius for a pair, over the element's against a plane (j = -1). A linear contact
+    /// is meant for overlaps small against that; at 1 an element's centre has reached
+    /// the plane or the other element's surface.
+    struct Stored {
+        double energy = 0.0, depth = 0.0;
+        Index i = -1, j = -1;
+    };
+    Stored stored(const ElementState& s, const CohesiveBeams* beams) const;
     long rebuilds() const { return rebuilds_; }
     /// Pair friction's near pairs (below), on by default: off, every candidate goes
     /// through the distance filter each call (the same bits; for tests and

@@ -101,5 +101,12 @@ TEST(BadInput, BadOverride) {
     const fs::path ok = source_dir() / "cases/paper/half_sphere_body.toml";
     const auto r = run_abrade("check " + ok.string() + " --set body.dispersion=1.5");
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find("--set body.dispersion=1.5"), std::string::npos) << r.output;
+    // The override is named whole, without the line of the one-line document it
+    // becomes.
+    EXPECT_NE(r.output.find("--set body.dispersion=1.5: key 'body.dispersion'"), std::string::npos)
+        << r.output;
+    // A value of the wrong type is quoted back.
+    const auto r2 = run_abrade("check " + ok.string() + " --set body.seed=1.5");
+    EXPECT_EQ(r2.exit_code, 2) << r2.output;
+    EXPECT_NE(r2.output.find("expected an integer, got 1.5"), std::string::npos) << r2.output;
 }

@@ -224,9 +224,14 @@ TEST(Restart, HalfAndHalfIsBitForBitWithTheServoDescent) {
     std::string c = small_coupled_case("restart_servo");
     const std::string load = "\"load\"";
     c.replace(c.find(load), load.size(), load + ", \"servo_descent\"");
-    write_file(dir / "case.toml", c + "\n[damping]\nlocal = 0.3\n");
+    // At the default descent speed (1 m/s, 2 um a step of this case) the grain, without
+    // a settling stage, rebounds off the workpiece and its torn-off elements pass
+    // through the grain's at 0.07 m/s, contacts too soft for its 10 kg: the contact
+    // depth watch stops it.
+    write_file(dir / "case.toml", c + "\n[damping]\nlocal = 0.3\n[load]\ndescent_speed = 0.1\n");
     expect_half_and_half_bit_for_bit(dir);
     EXPECT_GT(summary(dir / "full")["descent_fastest_m_s"].get<double>(), 0.0);
+    EXPECT_LT(summary(dir / "full")["contact_depth_max"].get<double>(), 0.5);
 }
 
 // Effect ductile_transition: each beam's m, set from its temperature at the coupling

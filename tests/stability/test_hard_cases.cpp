@@ -104,6 +104,35 @@ TEST(StabilitySuite, StepAboveCriticalWhileSettlingStopsWithDiagnosis) {
               std::string::npos);
 }
 
+// 1b'. A contact too soft for its load: the elements sank through the workpiece's
+// surface while the load came on, and the run slid on and reported a wear. It is
+// warned of from half an element's radius and stopped at the whole of it.
+TEST(StabilitySuite, AContactTooSoftForTheLoadStopsWithDiagnosis) {
+    const CaseRun run = run_case("soft_contact");
+    EXPECT_EQ(run.r.exit_code, 3) << run.r.output;
+    for (const char* s : {"where a linear contact is meant for small overlaps",
+                          "settling: contact overlap past its meaning", "overlaps the workpiece",
+                          "raise contact.stiffness"})
+        EXPECT_NE(run.r.output.find(s), std::string::npos) << s << "\n" << run.r.output;
+    EXPECT_EQ(run.summary["status"], "numerical_failure");
+    EXPECT_NE(run.summary["error"].get<std::string>().find("contact overlap past its meaning"),
+              std::string::npos);
+    // Twenty times stiffer, the deepest overlap stays under the radius: the run ends,
+    // warned of while it ran and in summary.json.
+    const CaseRun stiffer = run_case("soft_contact", "--set contact.stiffness=2e4");
+    EXPECT_EQ(stiffer.r.exit_code, 0) << stiffer.r.output;
+    const double depth = stiffer.summary["contact_depth_max"].get<double>();
+    EXPECT_GE(depth, 0.5);
+    EXPECT_LT(depth, 1.0);
+    EXPECT_NE(stiffer.r.output.find("where a linear contact is meant for small overlaps"),
+              std::string::npos)
+        << stiffer.r.output;
+    ASSERT_TRUE(stiffer.summary.contains("warnings"));
+    EXPECT_NE(stiffer.summary["warnings"].dump().find("contact_depth_max"), std::string::npos)
+        << stiffer.summary["warnings"].dump();
+    expect_all_finite(stiffer);
+}
+
 // 1c. Energy the watch does not book: an expansion coefficient of 1e-2 /K (a thermal
 // strain of order one) raises the beams' energy past 100x the load's work. The
 // diagnosis names the expansion beside the integration.

@@ -90,3 +90,33 @@ TEST(EnergyWatch, TheFirstBadElementIsNamed) {
     EXPECT_NE(m.find("non-finite force ("), std::string::npos) << m;
     EXPECT_NE(m.find("of element 20 "), std::string::npos) << m;
 }
+
+// The deepest contact overlap: kept as the run's largest, quiet below half the limit,
+// warned of once from there, and the run stopped at the limit with the pair named.
+TEST(EnergyWatch, ADeepOverlapIsWarnedOfOnceThenStopsTheRun) {
+    EnergyWatch watch(1.0, 1e-6, 1e-9, CriticalStep{});
+    testing::internal::CaptureStderr();
+    watch.note_depth(0.2, 3, -1, 10, 1e-8);
+    watch.note_depth(0.1, 3, -1, 20, 2e-8);
+    EXPECT_EQ(watch.contact_depth_max(), 0.2);
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+    testing::internal::CaptureStderr();
+    watch.note_depth(0.6, 7, 9, 30, 3e-8);
+    watch.note_depth(0.7, 7, 9, 40, 4e-8);
+    const std::string warned = testing::internal::GetCapturedStderr();
+    EXPECT_NE(warned.find("element 7 overlaps element 9 by 0.6 of the smaller radius"),
+              std::string::npos)
+        << warned;
+    EXPECT_EQ(warned.find("0.7"), std::string::npos) << "warned twice:\n" << warned;
+    EXPECT_EQ(watch.contact_depth_max(), 0.7);
+    try {
+        watch.note_depth(EnergyWatch::kDepthLimit, 12, -1, 50, 5e-8);
+        ADD_FAILURE() << "an overlap of the whole radius passed";
+    } catch (const NumericalError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("element 12 overlaps the workpiece by 1 of its radius"), std::string::npos)
+            << m;
+        EXPECT_NE(m.find("(step 50)"), std::string::npos) << m;
+        EXPECT_NE(m.find("raise contact.stiffness"), std::string::npos) << m;
+    }
+}
