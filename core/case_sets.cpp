@@ -124,10 +124,27 @@ std::vector<Index> region_members(const CaseFile& c, const std::string& name, co
 
 } // namespace
 
-void check_case_sets(const CaseFile& c, const std::vector<std::string>& builtin) {
+void check_case_sets(const CaseFile& c) {
+    const std::vector<std::string>& builtin = builtin_sets();
     const std::vector<std::string> names = c.names("set");
     std::set<std::string> known(builtin.begin(), builtin.end());
     known.insert(names.begin(), names.end());
+    const auto named = [&](const std::string& k, const std::string& set) {
+        if (set.empty() || known.count(set)) return;
+        std::string list;
+        for (const auto& n : known)
+            list += (list.empty() ? "" : ", ") + n;
+        c.fail(k, "no set named '" + set + "' (sets: " + list + ")");
+    };
+    for (const char* k : {"damping.set", "micro.failure_set"})
+        if (c.has(k)) named(k, c.string(k));
+    for (const std::string& set : c.strings("thermal.fixed_sets"))
+        named("thermal.fixed_sets", set);
+    for (const char* table : {"condition", "measure"})
+        for (const std::string& name : c.names(table)) {
+            const std::string k = std::string(table) + "." + name + ".set";
+            if (c.has(k)) named(k, c.string(k));
+        }
     for (const std::string& name : names) {
         if (std::find(builtin.begin(), builtin.end(), name) != builtin.end())
             c.fail(key(name, c.has(key(name, "region")) ? "region" : "union"),

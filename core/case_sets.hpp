@@ -8,9 +8,19 @@
 
 namespace abrade::core {
 
+/// The sets a body may have without the case defining them (body_builder.cpp makes
+/// them; the zones only with sets.zone_height, pressure_surface on a flat top).
+inline const std::vector<std::string>& builtin_sets() {
+    static const std::vector<std::string> names{"bonded",           "bottom_zone", "contact_layer",
+                                                "pressure_surface", "third_body",  "top_zone"};
+    return names;
+}
 /// Checks what needs no body (before packing): every set has a region or one
-/// combination, the region's keys are there, combinations name known sets, no cycle.
-void check_case_sets(const CaseFile& c, const std::vector<std::string>& builtin);
+/// combination, the region's keys are there, combinations name known sets, no cycle,
+/// and every key that names a set (condition.*.set, measure.*.set, damping.set,
+/// micro.failure_set, thermal.fixed_sets) names a built-in or a [set.NAME]. Whether
+/// this body has a built-in set, and whether it is empty, is checked once it exists.
+void check_case_sets(const CaseFile& c);
 /// Builds them into body.sets (after the built-in sets). InputError at the set's line.
 void make_case_sets(const CaseFile& c, Body& body);
 

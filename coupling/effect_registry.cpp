@@ -452,11 +452,6 @@ std::vector<std::string> checked_effects(const core::CaseFile& c) {
     if (std::adjacent_find(effects.begin(), effects.end()) != effects.end())
         c.fail("effects.list", "an effect is listed twice");
     // The conditions: their types join the effects (once each).
-    std::vector<std::string> sets = c.names("set");
-    for (const char* b :
-         {"bonded", "bottom_zone", "contact_layer", "pressure_surface", "third_body", "top_zone"})
-        sets.push_back(b);
-    std::sort(sets.begin(), sets.end());
     std::map<std::string, std::vector<std::pair<std::string, const Effect*>>> on_set;
     for (const std::string& name : c.names("condition")) {
         const std::string k = "condition." + name + ".";
@@ -470,13 +465,7 @@ std::vector<std::string> checked_effects(const core::CaseFile& c) {
             c.fail(k + "type",
                    "unknown value \"" + c.string(k + "type") + "\"; expected one of: " + list);
         }
-        const std::string set = c.string(k + "set");
-        if (!std::binary_search(sets.begin(), sets.end(), set)) {
-            std::string list;
-            for (const auto& n : sets)
-                list += (list.empty() ? "" : ", ") + n;
-            c.fail(k + "set", "no set named '" + set + "' (sets: " + list + ")");
-        }
+        const std::string set = c.string(k + "set"); // a known one: core::check_case_sets
         for (const auto& [other, o] : on_set[set]) {
             const bool motion = e->holds == "motion" && o->holds == "motion";
             const bool heat =

@@ -108,13 +108,12 @@ Prepared prepare(const RunOptions& o) {
     if (c.has("sets.zone_height") && c.real("sets.zone_height") >= p.shape.bbox_max().z())
         c.fail("sets.zone_height", "the zone plane is at or above the body's top (" +
                                        std::to_string(p.shape.bbox_max().z()) + " m)");
+    core::check_case_sets(c); // before the effects: conditions name their sets
     const std::vector<std::string> effects = checked_effects(c);
     check_effect_keys(c, p.shape, effects);
     check_thermal_keys(c, p.shape);
     check_mechanics_keys(c, effects);
     check_calibration_keys(c);
-    core::check_case_sets(c, {"bonded", "bottom_zone", "contact_layer", "pressure_surface",
-                              "third_body", "top_zone"});
     check_workpieces(c, effects);
 
     if (!o.restart.empty()) {
