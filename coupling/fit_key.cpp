@@ -18,18 +18,31 @@ FitResult fit_key(const FitOptions& o) {
     const fs::path root = o.run.output_dir.empty() ? fs::path("runs/fit") : o.run.output_dir;
     nlohmann::json history = nlohmann::json::array();
     FitResult best;
-    auto evaluate = [&](double value) {
+    const auto with_value = [&](double value) {
         RunOptions r = o.run;
         std::ostringstream v;
         v.precision(12);
         v << value;
         r.overrides.push_back(o.key + "=" + v.str());
         r.output_dir = root / ("run_" + std::to_string(best.runs));
+        return r;
+    };
+    // The key and both ends of the bracket are checked before the first run (an
+    // unknown key or a value out of its range would otherwise stop the second).
+    for (const double end : {o.low, o.high})
+        check_case(with_value(end));
+    auto evaluate = [&](double value) {
+        const RunOptions r = with_value(value);
         const fs::path dir = run_case(r).dir;
         std::ifstream in(dir / "summary.json");
         const auto s = nlohmann::json::parse(in);
-        if (!s.contains(o.measure) || !s[o.measure].is_number())
-            throw InputError("--measure", 0, "summary.json has no number '" + o.measure + "'");
+        if (!s.contains(o.measure) || !s[o.measure].is_number()) {
+            std::string numbers;
+            for (const auto& [k, x] : s.items())
+                if (x.is_number()) numbers += (numbers.empty() ? "" : ", ") + k;
+            throw InputError("--measure", 0,
+                             "summary.json has no number '" + o.measure + "'; it has " + numbers);
+        }
         const double m = s[o.measure].get<double>();
         history.push_back({{"value", value}, {"measure", m}, {"dir", dir.string()}});
         ++best.runs;

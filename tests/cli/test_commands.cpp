@@ -113,3 +113,47 @@ TEST(Commands, EveryShippedCaseValidates) {
     }
     EXPECT_GE(checked, 15);
 }
+
+// abrade fit: the key bisected (geometrically) between its bracket until the measure
+// is within --rel-tol of the target; each run kept, fit.json written. Bad input stops
+// before the first run where it can (the key and both ends), else it names what the
+// summary has.
+TEST(Commands, FitBisectsAKeyToItsTarget) {
+    const std::string heated = (source_dir() / "tests/data/heated_cap_small.toml").string();
+    const fs::path dir = temp_dir("fit");
+    const std::string fit = "fit " + heated + " --key thermal.contact_flux --measure " +
+                            "peak_temperature_C --low 1e8 --high 4e8 --set output.vtk=false";
+    const auto r = run_abrade(fit + " --target 30 -o " + (dir / "ok").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto j = nlohmann::json::parse(read_file(dir / "ok/fit.json"));
+    EXPECT_NEAR(j["reached"].get<double>(), 30.0, 0.02 * 30.0) << j.dump(2);
+    EXPECT_GT(j["value"].get<double>(), 1e8);
+    EXPECT_LT(j["value"].get<double>(), 4e8);
+    ASSERT_GE(j["history"].size(), 3u);
+    // The ends bracket the target: a flux four times higher heats the cap more.
+    EXPECT_LT(j["history"][0]["measure"].get<double>(), 30.0);
+    EXPECT_GT(j["history"][1]["measure"].get<double>(), 30.0);
+    EXPECT_EQ(j["runs"].get<int>(), static_cast<int>(j["history"].size()));
+
+    const auto unbracketed = run_abrade(fit + " --target 1000 -o " + (dir / "far").string());
+    EXPECT_EQ(unbracketed.exit_code, 2) << unbracketed.output;
+    EXPECT_NE(unbracketed.output.find("the target is not bracketed"), std::string::npos)
+        << unbracketed.output;
+
+    const auto measure = run_abrade("fit " + heated +
+                                    " --key thermal.contact_flux --measure peak_temp --target 30 "
+                                    "--low 1e8 --high 4e8 --set output.vtk=false -o " +
+                                    (dir / "measure").string());
+    EXPECT_EQ(measure.exit_code, 2) << measure.output;
+    EXPECT_NE(measure.output.find("no number 'peak_temp'; it has "), std::string::npos)
+        << measure.output;
+    EXPECT_NE(measure.output.find("peak_temperature_C"), std::string::npos) << measure.output;
+
+    // An end out of the key's range: refused before any run.
+    const auto range =
+        run_abrade("fit " + heated + " --key contact.restitution --measure peak_temperature_C " +
+                   "--target 30 --low 0.5 --high 2 -o " + (dir / "range").string());
+    EXPECT_EQ(range.exit_code, 2) << range.output;
+    EXPECT_NE(range.output.find("out of range"), std::string::npos) << range.output;
+    EXPECT_FALSE(fs::exists(dir / "range")) << "a run was made";
+}
