@@ -13,6 +13,7 @@
 #include "coupling/heat_stage.hpp"
 #include "coupling/run_prepare.hpp"
 #include "coupling/scene.hpp"
+#include "coupling/set_measures.hpp"
 #include "coupling/workpieces.hpp"
 #include "viz/body_file.hpp"
 #include "viz/results_file.hpp"
@@ -94,6 +95,10 @@ fs::path results_dir(const RunOptions& o, const core::CaseFile& c) {
 void check_mechanics_keys(const core::CaseFile& c, const std::vector<std::string>& effects) {
     if (c.has("initial.strain") && c.reals("initial.strain").size() != 3)
         c.fail("initial.strain", "expected three values [ex, ey, ez]");
+    if (!c.string("run.stop_column").empty() &&
+        std::find(effects.begin(), effects.end(), "failure") == effects.end())
+        c.fail("run.stop_column", "it ends a test to failure once the sample has broken: "
+                                  "the case has no effect failure");
     if (any_mechanical(effects)) return;
     for (const char* k : {"initial.strain", "run.rest_tolerance", "run.rest_check_interval",
                           "damping.local", "damping.viscous", "damping.set"})
@@ -113,6 +118,7 @@ Prepared prepare(const RunOptions& o) {
     check_effect_keys(c, p.shape, effects);
     check_thermal_keys(c, p.shape);
     check_mechanics_keys(c, effects);
+    check_measure_keys(c, effects);
     check_calibration_keys(c);
     check_workpieces(c, effects);
 

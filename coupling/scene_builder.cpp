@@ -263,15 +263,11 @@ std::unique_ptr<Scene> build_scene(const core::CaseFile& c, core::Body& body,
         s.warnings.push_back(os.str());
     }
     if (!c.names("measure").empty()) {
-        s.measures.emplace(c, body, s.mech.has_value(), s.heat.has_value(),
-                           s.mech ? s.mech->beams.get() : nullptr);
+        s.measures.emplace(c, body, s.mech ? s.mech->beams.get() : nullptr);
         s.start_positions = body.elements.position;
     }
     publish(s);
     if (const std::string stop = c.string("run.stop_column"); !stop.empty()) {
-        if (!s.failure)
-            c.fail("run.stop_column", "it ends a test to failure once the sample has broken: "
-                                      "the case has no effect failure");
         const auto& cols = s.output.series.columns();
         const auto column = [&cols](const std::string& name) {
             return std::find_if(cols.begin(), cols.end(), [&name](const core::SeriesColumn& k) {

@@ -1,5 +1,7 @@
 #include "coupling/set_measures.hpp"
 
+#include "coupling/effect_registry.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
@@ -62,24 +64,34 @@ bool thermal(const std::string& q) {
 }
 } // namespace
 
-SetMeasures::SetMeasures(const core::CaseFile& c, const core::Body& body, bool has_mechanics,
-                         bool has_heat, const mechanics::CohesiveBeams* beams)
-    : beams_(beams) {
+void check_measure_keys(const core::CaseFile& c, const std::vector<std::string>& effects) {
+    const auto listed = [&effects](const char* e) {
+        return std::find(effects.begin(), effects.end(), e) != effects.end();
+    };
+    const bool has_mechanics = any_mechanical(effects), has_heat = listed("conduction");
     for (const std::string& name : c.names("measure")) {
         const std::string k = "measure." + name + ".";
         if (!c.has(k + "set")) c.fail(k + "quantities", "measure '" + name + "' needs a set");
-        const std::string set = c.string(k + "set");
-        if (!body.sets.has(set)) c.fail(k + "set", "this body has no set '" + set + "'");
-        if (body.sets.get(set).empty()) c.fail(k + "set", "set '" + set + "' is empty");
-        const auto q = c.strings(k + "quantities");
-        for (const auto& x : q) {
+        for (const auto& x : c.strings(k + "quantities")) {
             const bool heat = thermal(x);
             if (heat ? !has_heat : !has_mechanics)
                 c.fail(k + "quantities", "the scene computes no " + x +
                                              (heat ? " (no conduction)" : " (no mechanics)"));
-            if ((x == "beam_stress" || x == "stress") && !beams)
+            if ((x == "beam_stress" || x == "stress") && !listed("beams"))
                 c.fail(k + "quantities", "the scene has no beams (effect beams)");
         }
+    }
+}
+
+SetMeasures::SetMeasures(const core::CaseFile& c, const core::Body& body,
+                         const mechanics::CohesiveBeams* beams)
+    : beams_(beams) {
+    for (const std::string& name : c.names("measure")) {
+        const std::string k = "measure." + name + ".";
+        const std::string set = c.string(k + "set");
+        if (!body.sets.has(set)) c.fail(k + "set", "this body has no set '" + set + "'");
+        if (body.sets.get(set).empty()) c.fail(k + "set", "set '" + set + "' is empty");
+        const auto q = c.strings(k + "quantities");
         Measure m{name, body.sets.get(set), q, {}, {}, {}, 0.0};
         const bool axial = std::find(q.begin(), q.end(), "beam_stress") != q.end();
         const bool virial = std::find(q.begin(), q.end(), "stress") != q.end();

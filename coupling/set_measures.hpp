@@ -19,12 +19,17 @@
 
 namespace abrade::coupling {
 
+/// Before the packing: each measure has a set, and the scene computes what it asks
+/// for (mechanics for the motion and force quantities, effect conduction for the
+/// thermal ones, effect beams for beam_stress and stress); else InputError at the
+/// measure's line.
+void check_measure_keys(const core::CaseFile& c, const std::vector<std::string>& effects);
+
 class SetMeasures {
   public:
-    /// has_mechanics, has_heat: what the scene computes; a quantity it does not is
-    /// refused at the measure's line.
-    /// beams: the scene's cohesive beams (null without), for beam_stress.
-    SetMeasures(const core::CaseFile& c, const core::Body& body, bool has_mechanics, bool has_heat,
+    /// The case's measures (check_measure_keys passed) on this body; beams: the
+    /// scene's cohesive beams (null without), for beam_stress and stress.
+    SetMeasures(const core::CaseFile& c, const core::Body& body,
                 const mechanics::CohesiveBeams* beams);
     std::vector<core::SeriesColumn> columns() const;
     /// x0: positions at the start; s, temperature: null when the scene has none.

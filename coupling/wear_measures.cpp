@@ -100,11 +100,34 @@ void WearMeasures::make_third(Index e, std::vector<unsigned char>& fixed, double
     if (onset_ < 0) onset_ = t;
 }
 
+double segment_height_for_area(double r, double a) {
+    if (a <= 0) return 0.0;
+    if (a >= kPi * r * r) return 2 * r;
+    double h = std::min(2 * r, std::cbrt(9 * a * a / (32 * r))); // small: a ~ 4/3 sqrt(2r) h^1.5
+    for (int it = 0; it < 50; ++it) {
+        const double w = std::sqrt(std::max(0.0, 2 * r * h - h * h));
+        const double f = r * r * std::acos(1 - h / r) - (r - h) * w - a, df = 2 * w;
+        if (df <= 0) break;
+        h = std::clamp(h - f / df, 0.0, 2 * r);
+    }
+    return h;
+}
+
 double WearMeasures::height() const {
-    const auto k = body_.shape.kind;
-    const bool round = k == core::ShapeKind::HalfSphere || k == core::ShapeKind::Cap ||
-                       k == core::ShapeKind::Sphere;
-    return round ? cap_height_for_volume(body_.shape.radius, volume_) : 0.0;
+    const core::Shape& s = body_.shape;
+    switch (s.kind) {
+    case core::ShapeKind::HalfSphere:
+    case core::ShapeKind::Cap:
+    case core::ShapeKind::Sphere:
+        return cap_height_for_volume(s.radius, volume_);
+    case core::ShapeKind::Box: // standing on its x-y face
+        return volume_ / (s.size.x() * s.size.y());
+    case core::ShapeKind::Cylinder: // standing on its end face
+        return volume_ / (kPi * s.radius * s.radius);
+    case core::ShapeKind::Disk: // standing on its rim, its thickness along y
+        return segment_height_for_area(s.radius, volume_ / s.height);
+    }
+    return 0.0;
 }
 
 std::vector<core::SeriesColumn> WearMeasures::columns() {

@@ -1,7 +1,8 @@
 #pragma once
 // Wear (MODEL.md section 2): an element that had beams and has lost all of them is
 // third body; the wear is the third body's volume, its height the cap of the
-// body's sphere with that volume. Also where beams broke (heights of broken beams,
+// body's sphere with that volume (on a box or a cylinder a slab of its base, on a
+// disk a segment of its rim). Also where beams broke (heights of broken beams,
 // cracks inside the grain).
 #include "core/body.hpp"
 #include "core/series_table.hpp"
@@ -14,6 +15,8 @@ namespace abrade::coupling {
 
 /// Height of the cap of a sphere of radius r whose volume is v (Newton).
 double cap_height_for_volume(double r, double v);
+/// The height of a circular segment of area a on a circle of radius r (a <= pi r^2).
+double segment_height_for_area(double r, double a);
 
 class WearMeasures final : public core::StateOwner {
   public:
@@ -40,7 +43,9 @@ class WearMeasures final : public core::StateOwner {
     /// 1 for third-body elements.
     const std::vector<unsigned char>& third() const { return third_; }
     double volume() const { return volume_; }
-    /// The cap height of the volume on a spherical body, 0 on others.
+    /// The height the volume takes off the body's lowest part, as a solid: a cap of a
+    /// spherical body's sphere, a slab of a box's or a cylinder's base, a segment of a
+    /// disk's rim.
     double height() const;
     Index broken() const { return broken_; }
     Index third_count() const { return third_count_; }

@@ -10,4 +10,5 @@ abrade_test(unit_mechanics unit SOURCES test_adhesion.cpp test_stress_envelope.c
             test_workpiece_planes.cpp test_servo_descent.cpp test_energy_watch.cpp
             test_escape_guard.cpp test_damping.cpp test_thread_pilot.cpp test_load_shares.cpp
             LIBS abrade_mechanics)
-abrade_test(unit_coupling unit SOURCES test_contact_layer.cpp LIBS abrade_coupling)
+abrade_test(unit_coupling unit SOURCES test_contact_layer.cpp test_wear_height.cpp
+            LIBS abrade_coupling)
