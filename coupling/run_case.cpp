@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <fcntl.h>
 #include <fstream>
 #include <iostream>
@@ -86,6 +87,39 @@ std::optional<core::Body> body_from_file(const core::CaseFile& c, const fs::path
     return body;
 }
 
+// The memory the body will need against what the machine has free: refused before
+// the packing (body.element_count allows 5e7 elements, about 125 GB; past the free
+// memory the kernel kills the run, its minutes of packing lost).
+void check_memory_budget(const core::CaseFile& c, const core::PackingParams& p) {
+    // Measured: 1.6 kB per element packing a 50,000-element box with its beams, 2 kB
+    // in the coupled bridge (13,072 elements, 52 MB); 30 MB for the program itself.
+    constexpr double kPerElement = 2.5e3, kBase = 30e6;
+    double available = 0.0; // bytes; MemAvailable in /proc/meminfo (Linux)
+    if (const char* test = std::getenv("ABRADE_TEST_MEMORY_AVAILABLE")) {
+        available = std::atof(test); // test hook: a machine with this much free
+    } else {
+        std::ifstream in("/proc/meminfo");
+        std::string name;
+        double kb = 0;
+        std::string unit;
+        while (in >> name >> kb >> unit)
+            if (name == "MemAvailable:") available = kb * 1024.0;
+    }
+    if (available <= 0) return; // not known: nothing to say
+    const double n = static_cast<double>(
+        p.target_count > 0 ? p.target_count
+                           : core::count_for_mean_radius(p.shape, p.radius_mean, p.dispersion,
+                                                         p.packing_fraction));
+    const double need = kBase + kPerElement * n;
+    if (need <= available) return;
+    std::ostringstream os;
+    os.precision(3);
+    os << "the body's " << static_cast<long>(n) << " elements would need about " << need / 1e9
+       << " GB of memory (about 2.5 kB each), more than the " << available / 1e9
+       << " GB this machine has free";
+    c.fail(c.has("body.element_count") ? "body.element_count" : "body.element_radius", os.str());
+}
+
 fs::path results_dir(const RunOptions& o, const core::CaseFile& c) {
     return o.output_dir.empty() ? fs::path("runs") / c.string("case.name") : o.output_dir;
 }
@@ -131,6 +165,7 @@ Prepared prepare(const RunOptions& o) {
     }
     fs::path out = results_dir(o, c);
     check_writable(out);
+    check_memory_budget(c, p);
     return {std::move(c), p, std::move(out), std::move(effects)};
 }
 

@@ -110,3 +110,38 @@ TEST(BadInput, BadOverride) {
     EXPECT_EQ(r2.exit_code, 2) << r2.output;
     EXPECT_NE(r2.output.find("expected an integer, got 1.5"), std::string::npos) << r2.output;
 }
+
+// A body past the machine's free memory is refused before the packing (the kernel
+// would kill the run once it is full), at the key that sets its size; the free memory
+// faked by the test hook ABRADE_TEST_MEMORY_AVAILABLE (bytes).
+TEST(BadInput, ABodyPastTheFreeMemoryIsRefusedBeforeThePacking) {
+    const fs::path dir = temp_dir("memory");
+    const fs::path c = dir / "big.toml";
+    write_file(c, "[body]\nshape = \"box\"\nsize = [\"300 um\", \"300 um\", \"300 um\"]\n"
+                  "element_count = 100000\n[effects]\nlist = [\"beams\"]\n[run]\nt_end = 1e-9\n");
+    const std::string exe = std::string(" ") + ABRADE_EXE + " ";
+    const auto small = run_command("ABRADE_TEST_MEMORY_AVAILABLE=1e8" + exe + "run " + c.string() +
+                                   " -q -o " + (dir / "out").string());
+    EXPECT_EQ(small.exit_code, 2) << small.output;
+    EXPECT_NE(small.output.find("big.toml:4: key 'body.element_count': the body's 100000 elements "
+                                "would need about 0.28 GB of memory"),
+              std::string::npos)
+        << small.output;
+    EXPECT_NE(small.output.find("more than the 0.1 GB this machine has free"), std::string::npos)
+        << small.output;
+    EXPECT_FALSE(fs::exists(dir / "out")) << "the run began";
+    // By radius: the count it gives is what is weighed.
+    const fs::path by_r = dir / "by_radius.toml";
+    write_file(by_r, "[body]\nshape = \"box\"\nsize = [\"300 um\", \"300 um\", \"300 um\"]\n"
+                     "element_radius = \"2 um\"\n[effects]\nlist = [\"beams\"]\n[run]\n"
+                     "t_end = 1e-9\n");
+    const auto by_radius =
+        run_command("ABRADE_TEST_MEMORY_AVAILABLE=1e8" + exe + "check " + by_r.string());
+    EXPECT_EQ(by_radius.exit_code, 2) << by_radius.output;
+    EXPECT_NE(by_radius.output.find("key 'body.element_radius': the body's"), std::string::npos)
+        << by_radius.output;
+    // With the memory there, the case is fine.
+    const auto enough =
+        run_command("ABRADE_TEST_MEMORY_AVAILABLE=1e9" + exe + "check " + c.string());
+    EXPECT_EQ(enough.exit_code, 0) << enough.output;
+}
