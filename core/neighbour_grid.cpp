@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 #include <string>
 
 namespace abrade::core {
@@ -74,32 +75,48 @@ NeighbourList build_neighbour_list(std::span<const Vec3> positions, std::span<co
         r_max = std::max(r_max, r);
     NeighbourGrid grid;
     grid.build(positions, 2.0 * r_max + skin);
+    // The candidates' positions and radii by slot, so each cell's are read in sequence.
+    const std::vector<Index>& order = grid.order();
+    std::vector<Vec3> at(static_cast<size_t>(n));
+    std::vector<double> radius(static_cast<size_t>(n));
+    for (Index s = 0; s < n; ++s) {
+        at[s] = positions[order[s]];
+        radius[s] = radii[order[s]];
+    }
 
-    // Count, then fill: rows are written by their own element only.
+    // One pass: each thread lists its own rows (a contiguous range) into its buffer,
+    // sorted; the rows are then laid end to end. Every row holds the same entries in
+    // the same order on any thread count.
     NeighbourList list;
     list.offset.assign(static_cast<size_t>(n) + 1, 0);
-    auto visit = [&](Index i, auto&& emit) {
-        grid.for_each_near(positions[i], [&](Index j) {
-            if (j == i) return;
-            const double cut = radii[i] + radii[j] + skin;
-            if ((positions[i] - positions[j]).squaredNorm() < cut * cut) emit(j);
-        });
-    };
-#pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) {
-        Index count = 0;
-        visit(i, [&](Index) { ++count; });
-        list.offset[i + 1] = count;
+    std::vector<std::vector<Index>> part(static_cast<size_t>(omp_get_max_threads()));
+    std::vector<Index> first(part.size() + 1, n);
+#pragma omp parallel
+    {
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+        const Index a = n * t / nt, b = n * (t + 1) / nt;
+        first[static_cast<size_t>(t)] = a;
+        std::vector<Index>& mine = part[static_cast<size_t>(t)];
+        mine.clear();
+        for (Index i = a; i < b; ++i) {
+            const Vec3 p = positions[i];
+            const double ri = radii[i];
+            const size_t begin = mine.size();
+            grid.for_each_slot_near(p, [&](Index s) {
+                const double cut = ri + radius[s] + skin;
+                if ((p - at[s]).squaredNorm() < cut * cut && order[s] != i)
+                    mine.push_back(order[s]);
+            });
+            std::sort(mine.begin() + static_cast<std::ptrdiff_t>(begin), mine.end());
+            list.offset[i + 1] = static_cast<Index>(mine.size() - begin);
+        }
     }
     for (Index i = 0; i < n; ++i)
         list.offset[i + 1] += list.offset[i];
     list.index.resize(static_cast<size_t>(list.offset[n]));
-#pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) {
-        Index k = list.offset[i];
-        visit(i, [&](Index j) { list.index[k++] = j; });
-        std::sort(list.index.begin() + list.offset[i], list.index.begin() + list.offset[i + 1]);
-    }
+    for (size_t t = 0; t < part.size(); ++t)
+        if (!part[t].empty())
+            std::copy(part[t].begin(), part[t].end(), list.index.begin() + list.offset[first[t]]);
     return list;
 }
 

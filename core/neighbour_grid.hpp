@@ -4,6 +4,7 @@
 // a fixed order: sums do not depend on the thread count.
 #include "core/types.hpp"
 
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -16,6 +17,10 @@ class NeighbourGrid {
     void build(std::span<const Vec3> points, double cell_size);
     /// Calls f(j) for every point j in the 27 cells around p (including those far apart).
     template <class F> void for_each_near(const Vec3& p, F&& f) const;
+    /// The same by slot: f(s) for the slots s of those points, where order()[s] is the
+    /// point (slots run cell by cell, so data stored by slot is read in sequence).
+    template <class F> void for_each_slot_near(const Vec3& p, F&& f) const;
+    const std::vector<Index>& order() const { return order_; }
     /// Linear cell index of a point (for spatial sorting).
     long cell_of(const Vec3& p) const;
     Eigen::Vector3i cell_coords(const Vec3& p) const;
@@ -41,23 +46,20 @@ struct NeighbourList {
 NeighbourList build_neighbour_list(std::span<const Vec3> positions, std::span<const double> radii,
                                    double skin);
 
-template <class F> void NeighbourGrid::for_each_near(const Vec3& p, F&& f) const {
+template <class F> void NeighbourGrid::for_each_slot_near(const Vec3& p, F&& f) const {
     const Eigen::Vector3i c = cell_coords(p);
-    for (int dz = -1; dz <= 1; ++dz) {
-        const int z = c.z() + dz;
-        if (z < 0 || z >= dims_.z()) continue;
-        for (int dy = -1; dy <= 1; ++dy) {
-            const int y = c.y() + dy;
-            if (y < 0 || y >= dims_.y()) continue;
-            for (int dx = -1; dx <= 1; ++dx) {
-                const int x = c.x() + dx;
-                if (x < 0 || x >= dims_.x()) continue;
-                const long cell = (static_cast<long>(z) * dims_.y() + y) * dims_.x() + x;
-                for (Index s = start_[cell]; s < start_[cell + 1]; ++s)
-                    f(order_[s]);
-            }
+    // The three cells along x of each (y, z) row are consecutive: one run of slots.
+    const int x0 = std::max(c.x() - 1, 0), x1 = std::min(c.x() + 1, dims_.x() - 1);
+    for (int z = std::max(c.z() - 1, 0); z <= std::min(c.z() + 1, dims_.z() - 1); ++z)
+        for (int y = std::max(c.y() - 1, 0); y <= std::min(c.y() + 1, dims_.y() - 1); ++y) {
+            const long row = (static_cast<long>(z) * dims_.y() + y) * dims_.x();
+            for (Index s = start_[row + x0]; s < start_[row + x1 + 1]; ++s)
+                f(s);
         }
-    }
+}
+
+template <class F> void NeighbourGrid::for_each_near(const Vec3& p, F&& f) const {
+    for_each_slot_near(p, [&](Index s) { f(order_[s]); });
 }
 
 } // namespace abrade::core

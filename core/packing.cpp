@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <omp.h>
 #include <stdexcept>
 
 namespace abrade::core {
@@ -51,6 +52,8 @@ std::uint64_t morton(const Eigen::Vector3i& c) {
 
 // FIRE minimisation of the overlap energy, in units where R_mean = 1 and k = 1.
 struct Relaxer {
+    Relaxer(const Shape& s, std::vector<Vec3>& positions, const std::vector<double>& radii)
+        : shape(s), x(positions), r(radii) {}
     const Shape& shape; // scaled to units of R_mean
     std::vector<Vec3>& x;
     const std::vector<double>& r;
@@ -65,26 +68,75 @@ struct Relaxer {
     }
     void maybe_rebuild() {
         double worst = 0.0;
-        for (size_t i = 0; i < x.size(); ++i)
+        const auto n = static_cast<Index>(x.size());
+#pragma omp parallel for schedule(static) reduction(max : worst)
+        for (Index i = 0; i < n; ++i)
             worst = std::max(worst, (x[i] - x_at_build[i]).squaredNorm());
         if (4.0 * worst > skin * skin) rebuild();
     }
-    // Gather per element: each row sums its own pairs, in row order.
+    // Each pair once, added to both ends: the rows are taken in increasing order, so
+    // every element receives its terms in the order of its own sorted row, the sums of
+    // a gather over the rows bit for bit (the term seen from the upper end is the
+    // lower end's negated: the same difference, distance and overlap). Each thread
+    // takes a range of rows; a pair whose upper end lies in a later thread's range is
+    // evaluated by its lower end's thread before the barrier and added first by the
+    // upper end's (its terms come from lower rows than any of that range's own).
+    struct Cross {
+        Index i, j;
+        Vec3 term;
+    };
+    std::vector<std::vector<Cross>> cross;
+    // The pair's term on i (overlap / d times x_i - x_j), false when apart.
+    [[gnu::always_inline]] bool term(Index i, Index j, Vec3& out) const {
+        const Vec3 dx = x[i] - x[j];
+        // The square root only for a pair within a hair of touching (what decides is
+        // the overlap, computed as a gather did).
+        const double reach = r[i] + r[j], d2 = dx.squaredNorm();
+        if (d2 > reach * reach * (1.0 + 1e-9)) return false;
+        const double d = std::sqrt(d2);
+        const double overlap = reach - d;
+        if (!(overlap > 0 && d > 0)) return false;
+        out = overlap / d * dx;
+        return true;
+    }
     double forces() {
         const auto n = static_cast<Index>(x.size());
         double f_max = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : f_max)
-        for (Index i = 0; i < n; ++i) {
-            Vec3 fi = Vec3::Zero();
-            for (const Index j : list.row(i)) {
-                const Vec3 dx = x[i] - x[j];
-                const double d = dx.norm();
-                const double overlap = r[i] + r[j] - d;
-                if (overlap > 0 && d > 0) fi += overlap / d * dx;
+        cross.resize(static_cast<size_t>(omp_get_max_threads()));
+#pragma omp parallel reduction(max : f_max)
+        {
+            const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+            const Index a = n * t / nt, b = n * (t + 1) / nt;
+            std::vector<Cross>& mine = cross[static_cast<size_t>(t)];
+            mine.clear();
+            Vec3 tij;
+            for (Index i = a; i < b; ++i) {
+                const auto row = list.row(i);
+                for (auto it = std::lower_bound(row.begin(), row.end(), b); it != row.end(); ++it)
+                    if (term(i, *it, tij)) mine.push_back({i, *it, tij});
             }
-            fi += shape.wall_push(x[i], r[i]);
-            f[i] = fi;
-            f_max = std::max(f_max, fi.norm());
+            for (Index i = a; i < b; ++i)
+                f[i].setZero();
+#pragma omp barrier
+            for (int u = 0; u < t; ++u)
+                for (const Cross& c : cross[static_cast<size_t>(u)])
+                    if (c.j >= a && c.j < b) f[c.j] -= c.term;
+            size_t next = 0; // this thread's cross pairs, in row order
+            for (Index i = a; i < b; ++i) {
+                Vec3 fi = f[i];
+                const auto row = list.row(i);
+                const auto end = std::lower_bound(row.begin(), row.end(), b);
+                for (auto it = std::upper_bound(row.begin(), end, i); it != end; ++it)
+                    if (term(i, *it, tij)) {
+                        fi += tij;
+                        f[*it] -= tij;
+                    }
+                for (; next < mine.size() && mine[next].i == i; ++next)
+                    fi += mine[next].term;
+                fi += shape.wall_push(x[i], r[i]);
+                f[i] = fi;
+                f_max = std::max(f_max, fi.norm());
+            }
         }
         return f_max;
     }
@@ -121,6 +173,8 @@ struct Relaxer {
                 vv = 0.0;
             }
             const double mix = ff > 0 ? alpha * std::sqrt(vv / ff) : 0.0;
+            // Each element on its own (the sums above stay in one order).
+#pragma omp parallel for schedule(static)
             for (size_t i = 0; i < n; ++i) {
                 v[i] = (1 - alpha) * v[i] + mix * f[i] + dt * f[i];
                 Vec3 step = dt * v[i];
@@ -185,7 +239,7 @@ Body pack(const PackingParams& p, const ProgressFn& progress) {
         x[i] = c;
     }
 
-    Relaxer relax{unit, x, r, {}, {}, {}, {}};
+    Relaxer relax(unit, x, r);
     double residual = 0.0;
     const int iterations = relax.run(p.max_iterations, p.force_tolerance, progress, residual);
 

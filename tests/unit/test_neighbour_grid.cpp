@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <omp.h>
 
 using namespace abrade;
 using namespace abrade::core;
@@ -40,6 +41,13 @@ void expect_brute_force(const std::vector<Vec3>& x, const std::vector<double>& r
 TEST(NeighbourList, MatchesBruteForce) {
     const Points p = random_points(3, 600, 10.0);
     expect_brute_force(p.x, p.r, 0.2);
+    // Each thread lists its own rows: on any count, the same rows.
+    const int before = omp_get_max_threads();
+    for (const int threads : {1, 3}) {
+        omp_set_num_threads(threads);
+        expect_brute_force(p.x, p.r, 0.2);
+    }
+    omp_set_num_threads(before);
 }
 
 // An element flung far off (a run blowing up between two checks of the energy watch)

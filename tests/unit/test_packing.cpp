@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <omp.h>
 
 using namespace abrade;
 using namespace abrade::core;
@@ -38,6 +39,29 @@ TEST(Packing, SameSeedSameBodyBitForBit) {
     const Body c = pack(p);
     EXPECT_NE(a.elements.position[0], c.elements.position[0]);
     EXPECT_NE(a.fingerprint, c.fingerprint);
+}
+
+// Each pair once, added to both ends, rows split over the threads: every element still
+// sums its pairs in the order of its sorted row, so any thread count packs the same
+// bits.
+TEST(Packing, AnyThreadCountPacksTheSameBits) {
+    PackingParams p = small_half_sphere();
+    p.target_count = 1000;
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(1);
+    const Body one = pack(p);
+    for (const int threads : {2, 3}) {
+        omp_set_num_threads(threads);
+        const Body b = pack(p);
+        ASSERT_EQ(b.elements.size(), one.elements.size());
+        EXPECT_EQ(std::memcmp(b.elements.position.data(), one.elements.position.data(),
+                              sizeof(Vec3) * one.elements.position.size()),
+                  0)
+            << threads << " threads";
+        EXPECT_EQ(b.beams.j, one.beams.j) << threads << " threads";
+        EXPECT_EQ(b.report.iterations, one.report.iterations);
+    }
+    omp_set_num_threads(before);
 }
 
 TEST(Packing, DenseRandomAndSmallOverlaps) {

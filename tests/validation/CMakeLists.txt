@@ -1,5 +1,5 @@
 abrade_test(validation_body validation SOURCES test_paper_body.cpp
-            LIBS nlohmann_json::nlohmann_json ${VTK_LIBRARIES} TIMEOUT 900)
+            LIBS abrade_viz nlohmann_json::nlohmann_json ${VTK_LIBRARIES} TIMEOUT 900)
 vtk_module_autoinit(TARGETS validation_body MODULES ${VTK_LIBRARIES})
 add_dependencies(validation_body abrade)
 abrade_test(validation_thermal validation SOURCES test_paper_thermal.cpp

@@ -1,6 +1,9 @@
 // The paper's bodies (MODEL.md section 1): the half sphere of 41,671 elements and
 // its bottom zone up to a pressure surface of radius 106 um (5,448 in the paper).
+#include "core/body_builder.hpp"
+#include "core/case_file.hpp"
 #include "tests/test_util.hpp"
+#include "viz/body_file.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -9,6 +12,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <cmath>
+#include <cstring>
 
 using namespace abrade::test;
 namespace fs = std::filesystem;
@@ -50,7 +54,27 @@ TEST(PaperBody, HalfSphereOf41671Elements) {
 }
 
 TEST(PaperBody, BottomZoneUpToPressureRadius106um) {
-    const auto s = run_case("bottom_zone_body");
+    // Packed anew and saved, it is the body the cases ship (cases/paper/
+    // bottom_zone_body.h5, which the main job loads) bit for bit: a change to the
+    // packing or the neighbour list that moved a bit would part the two.
+    const fs::path fresh = temp_dir("paper_bottom_zone_file") / "fresh.h5";
+    const auto s = run_case("bottom_zone_body", "--set body.file=" + fresh.string());
+    const fs::path case_file = source_dir() / "cases/paper/bottom_zone_body.toml";
+    const std::uint64_t fp = abrade::core::fingerprint(
+        abrade::core::packing_params(abrade::core::CaseFile::load(case_file)));
+    const auto packed = abrade::viz::load_body(fresh, fp);
+    const auto shipped =
+        abrade::viz::load_body(source_dir() / "cases/paper/bottom_zone_body.h5", fp);
+    ASSERT_TRUE(packed && shipped);
+    ASSERT_EQ(packed->elements.size(), shipped->elements.size());
+    const auto count = static_cast<size_t>(packed->elements.size());
+    EXPECT_EQ(std::memcmp(packed->elements.position.data(), shipped->elements.position.data(),
+                          count * sizeof(abrade::Vec3)),
+              0);
+    EXPECT_EQ(packed->elements.radius, shipped->elements.radius);
+    EXPECT_EQ(packed->beams.i, shipped->beams.i);
+    EXPECT_EQ(packed->beams.j, shipped->beams.j);
+    EXPECT_EQ(packed->beams.length0, shipped->beams.length0);
     const int n = s["n_elements"];
     std::printf("bottom zone: %d elements (paper 5,448): %+.1f %%\n", n,
                 100.0 * (n - 5448) / 5448.0);
