@@ -488,8 +488,8 @@ std::vector<std::string> checked_effects(const core::CaseFile& c) {
                        "effect '" + e.name + "' needs effect '" + n.effect + "' (" + n.why + ")");
         for (const EffectLink& x : e.excludes)
             if (listed(effects, x.effect))
-                c.fail("effects.list",
-                       "effect '" + x.effect + "' and effect '" + e.name + "' " + x.why);
+                c.fail("effects.list", "effect '" + x.effect + "' and effect '" + e.name +
+                                           "' exclude each other (" + x.why + ")");
     }
     return effects;
 }

@@ -144,9 +144,11 @@ void check_mechanics_keys(const core::CaseFile& c, const std::vector<std::string
 Prepared prepare(const RunOptions& o) {
     core::CaseFile c = core::CaseFile::load(o.case_file, o.overrides);
     core::PackingParams p = core::packing_params(c);
-    if (c.has("sets.zone_height") && c.real("sets.zone_height") >= p.shape.bbox_max().z())
-        c.fail("sets.zone_height", "the zone plane is at or above the body's top (" +
-                                       std::to_string(p.shape.bbox_max().z()) + " m)");
+    if (c.has("sets.zone_height") && c.real("sets.zone_height") >= p.shape.bbox_max().z()) {
+        std::ostringstream os;
+        os << "the zone plane is at or above the body's top (" << p.shape.bbox_max().z() << " m)";
+        c.fail("sets.zone_height", os.str());
+    }
     core::check_case_sets(c); // before the effects: conditions name their sets
     const std::vector<std::string> effects = checked_effects(c);
     check_effect_keys(c, p.shape, effects);
