@@ -94,10 +94,12 @@ void MechanicsStage::finish(const core::CaseFile& c, const core::Body& body) {
     contacts = std::make_unique<WearContacts>(body.elements.radius, laws);
     contacts->set_restore_beams(beams.get());
     crit = critical_time_step(s, beams.get(), contact.stiffness);
+    if (damping) crit = with_viscous_damping(crit, damping->viscous);
     dt = c.real_if("run.dt").value_or(c.real("run.dt_factor") * crit.dt);
     if (dt > crit.dt)
         std::cerr << "abrade: warning: time step " << dt << " s is above the critical estimate "
-                  << crit.dt << " s (element " << crit.element << ")\n";
+                  << crit.dt << " s (element " << crit.element
+                  << (damping && damping->viscous > 0 ? ", with damping.viscous" : "") << ")\n";
     contacts->set_time_step(dt);
     n_steps = static_cast<long>(std::ceil(c.real("run.t_end") / dt - 1e-9));
     double loads = total_load;

@@ -110,8 +110,14 @@ void EnergyWatch::note_depth(double depth, Index i, Index j, long step, double t
                       "is about a force over contact.stiffness, or a closing speed times sqrt(mass "
                       "/ contact.stiffness)): raise contact.stiffness, or lower the load or the "
                       "speeds";
-    if (depth >= kDepthLimit)
-        throw NumericalError("contact overlap past its meaning: " + where + "; " + why);
+    if (depth >= kDepthLimit) {
+        std::ostringstream unstable;
+        if (dt_ > crit_.dt)
+            unstable << "; the time step " << dt_ << " s is above the critical estimate "
+                     << crit_.dt << " s: an unstable integration is the likelier cause";
+        throw NumericalError("contact overlap past its meaning: " + where + "; " + why +
+                             unstable.str());
+    }
     if (first_deep)
         std::cerr << "abrade: warning: " << where << ", where a linear contact is meant for "
                   << "small overlaps; " << why << "\n";

@@ -133,6 +133,30 @@ TEST(StabilitySuite, AContactTooSoftForTheLoadStopsWithDiagnosis) {
     expect_all_finite(stiffer);
 }
 
+// 1b''. Strong viscous damping (damping.viscous = 1e9 /s, a drag that stops an element
+// in a nanosecond): the explicit kick is stable only below 2 / beta, which the critical
+// estimate did not know (3.5e-5 s against 2e-9 s), so the run blew up at its first
+// energy check. The estimate now takes the damping: the run completes, and a step set
+// above it is warned of and said to be the likelier cause of the failure.
+TEST(StabilitySuite, StrongViscousDampingSetsTheStep) {
+    const fs::path dir = temp_dir("stab_viscous");
+    const std::string heated = (source_dir() / "tests/data/heated_cap_small.toml").string();
+    const auto r = run_abrade("run " + heated + " -q -o " + dir.string() +
+                              " --set damping.viscous=1e9 --set run.t_end=2e-6");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const json s = json::parse(read_file(dir / "summary.json"));
+    EXPECT_LE(s["dt_critical_estimate_s"].get<double>(), 2.0 / 1e9);
+    EXPECT_GT(s["dt_critical_estimate_s"].get<double>(), 0.99 * 2.0 / 1e9);
+    EXPECT_LE(s["dt_s"].get<double>(), 0.1 * 2.0 / 1e9 * (1 + 1e-12));
+    const auto over = run_abrade("run " + heated + " -q -o " + (dir / "over").string() +
+                                 " --set damping.viscous=1e9 --set run.dt=3e-6");
+    EXPECT_EQ(over.exit_code, 3) << over.output;
+    EXPECT_NE(over.output.find("is above the critical estimate 2e-09 s (element"),
+              std::string::npos)
+        << over.output;
+    EXPECT_NE(over.output.find("with damping.viscous"), std::string::npos) << over.output;
+}
+
 // 1c. Energy the watch does not book: an expansion coefficient of 1e-2 /K (a thermal
 // strain of order one) raises the beams' energy past 100x the load's work. The
 // diagnosis names the expansion beside the integration.

@@ -2,6 +2,7 @@
 // bits for every combination of held degrees of freedom, velocities of either sign
 // and zero, in a moving frame or not, on one thread and two.
 #include "mechanics/damping.hpp"
+#include "mechanics/time_step.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -105,4 +106,17 @@ TEST(Damping, ApplyHasTheBitsOfEigensExpressions) {
                 ASSERT_TRUE(same_bits(a.torque[i], b.torque[i])) << i;
             }
         }
+}
+
+// The critical step with viscous damping: unchanged without it, the damped oscillator's
+// bound (2 / omega)(sqrt(1 + zeta^2) - zeta) with it, 2 / beta for a drag far above
+// the stiffness.
+TEST(Damping, ViscousDampingShortensTheCriticalStep) {
+    const CriticalStep undamped{1e-6, 3, false};
+    EXPECT_EQ(with_viscous_damping(undamped, 0.0).dt, 1e-6);
+    const double omega = 2.0 / 1e-6, beta = omega; // zeta = 1/2
+    EXPECT_NEAR(with_viscous_damping(undamped, beta).dt, 1e-6 * (std::sqrt(1.25) - 0.5), 1e-18);
+    EXPECT_NEAR(with_viscous_damping(undamped, 1e12).dt, 2.0 / 1e12, 1e-6 * 2.0 / 1e12);
+    EXPECT_EQ(with_viscous_damping(undamped, beta).element, 3);
+    EXPECT_EQ(with_viscous_damping(CriticalStep{}, 1e6).dt, kInf); // nothing to bound
 }
