@@ -66,6 +66,7 @@ PackingParams packing_params(const CaseFile& c) {
     p.bond_gap = c.real("body.bond_gap");
     p.min_beams = static_cast<int>(c.integer("body.min_beams"));
     p.max_iterations = static_cast<int>(c.integer("body.max_iterations"));
+    p.follow_threads = c.string("run.threads") == "follow";
     if (has_r) {
         p.radius_mean = c.real("body.element_radius");
         const double r_max = p.radius_mean * (1 + p.dispersion);

@@ -3,6 +3,7 @@
 #include "core/neighbour_grid.hpp"
 #include "core/rng.hpp"
 #include "core/stop_signal.hpp"
+#include "core/thread_pilot.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <numeric>
 #include <omp.h>
+#include <optional>
 #include <stdexcept>
 
 namespace abrade::core {
@@ -140,7 +142,17 @@ struct Relaxer {
         }
         return f_max;
     }
-    int run(int max_iterations, double tolerance, const ProgressFn& progress, double& residual) {
+    int run(int max_iterations, double tolerance, bool follow_threads, const ProgressFn& progress,
+            double& residual) {
+        // Another program holding a core makes two threads lose to one at every
+        // barrier (three regions an iteration): the count follows the free cores, as
+        // a run's does; any count packs the same bits.
+        std::optional<ThreadPilot> pilot;
+        if (follow_threads && omp_get_max_threads() > 1) {
+            ThreadPilot::Settings ps;
+            ps.most = omp_get_max_threads();
+            pilot.emplace(ps);
+        }
         const size_t n = x.size();
         v.assign(n, Vec3::Zero());
         f.assign(n, Vec3::Zero());
@@ -184,6 +196,7 @@ struct Relaxer {
             }
             maybe_rebuild();
             residual = forces();
+            if (pilot) pilot->tick();
             if (progress && it % 500 == 0)
                 progress(std::min(1.0, static_cast<double>(it) / max_iterations), "relaxing");
         }
@@ -241,7 +254,8 @@ Body pack(const PackingParams& p, const ProgressFn& progress) {
 
     Relaxer relax(unit, x, r);
     double residual = 0.0;
-    const int iterations = relax.run(p.max_iterations, p.force_tolerance, progress, residual);
+    const int iterations =
+        relax.run(p.max_iterations, p.force_tolerance, p.follow_threads, progress, residual);
 
     // Spatial order: sort by z-order of 2-radius cells, so neighbours sit close in memory.
     NeighbourGrid grid;

@@ -30,6 +30,10 @@ struct PackingParams {
     int max_iterations = 30000;
     double force_tolerance = 1e-3; ///< relative to k R_mean; beams start stress-free, so this only
                                    ///< sets how settled the packing is
+    /// The iterations' thread count follows the free cores (ThreadPilot, run.threads =
+    /// "follow"); false: all of OMP_NUM_THREADS. Any count packs the same bits, so it
+    /// is not part of the fingerprint.
+    bool follow_threads = true;
 };
 
 using ProgressFn = std::function<void(double fraction_done, const std::string& what)>;

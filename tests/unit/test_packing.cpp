@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <omp.h>
 
@@ -43,15 +44,19 @@ TEST(Packing, SameSeedSameBodyBitForBit) {
 
 // Each pair once, added to both ends, rows split over the threads: every element still
 // sums its pairs in the order of its sorted row, so any thread count packs the same
-// bits.
+// bits, and the thread pilot may change the count between iterations.
 TEST(Packing, AnyThreadCountPacksTheSameBits) {
     PackingParams p = small_half_sphere();
     p.target_count = 1000;
     const int before = omp_get_max_threads();
+    p.follow_threads = false; // every iteration on the count set here
     omp_set_num_threads(1);
     const Body one = pack(p);
-    for (const int threads : {2, 3}) {
-        omp_set_num_threads(threads);
+    for (const int threads : {2, 3, -2}) {
+        // -2: two threads with the thread pilot, which changes the count as it times
+        // the iterations.
+        p.follow_threads = threads < 0;
+        omp_set_num_threads(std::abs(threads));
         const Body b = pack(p);
         ASSERT_EQ(b.elements.size(), one.elements.size());
         EXPECT_EQ(std::memcmp(b.elements.position.data(), one.elements.position.data(),
