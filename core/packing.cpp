@@ -28,6 +28,12 @@ Index count_for_mean_radius(const Shape& shape, double radius, double dispersion
     return static_cast<Index>(std::llround(fraction * shape.volume() / v));
 }
 
+Index element_count(const PackingParams& p) {
+    return p.target_count > 0
+               ? p.target_count
+               : count_for_mean_radius(p.shape, p.radius_mean, p.dispersion, p.packing_fraction);
+}
+
 namespace {
 
 // Lens volume of two spheres of radii a, b at centre distance d < a + b.
@@ -214,9 +220,7 @@ Body pack(const PackingParams& p, const ProgressFn& progress) {
         p.target_count > 0
             ? mean_radius_for_count(p.shape, p.target_count, p.dispersion, p.packing_fraction)
             : p.radius_mean;
-    const Index n = p.target_count > 0
-                        ? p.target_count
-                        : count_for_mean_radius(p.shape, r_mean, p.dispersion, p.packing_fraction);
+    const Index n = element_count(p);
     if (n < 1) throw std::invalid_argument("the body holds no element at this radius");
 
     Rng rng(p.seed);

@@ -36,6 +36,9 @@ struct PackingParams {
     bool follow_threads = true;
 };
 
+/// The number of elements the packing makes: target_count, or what radius_mean gives.
+Index element_count(const PackingParams& p);
+
 using ProgressFn = std::function<void(double fraction_done, const std::string& what)>;
 
 /// Mean radius that puts n elements of the given dispersion into the shape at the fraction.

@@ -6,6 +6,7 @@
 // change.
 #include "core/errors.hpp"
 #include "core/progress.hpp"
+#include "coupling/effect_registry.hpp"
 #include "coupling/run_prepare.hpp"
 #include "mechanics/tensile_calibration.hpp"
 
@@ -202,7 +203,7 @@ nlohmann::json calibrate_strength(const RunOptions& options, const Prepared& pre
                                   core::Progress& tests) {
     const core::CaseFile& c = prep.c;
     // (`abrade run` may run the case without failure, for its elastic part.)
-    if (!std::binary_search(prep.effects.begin(), prep.effects.end(), "failure"))
+    if (!listed(prep.effects, "failure"))
         c.fail("effects.list", "calibration.test = \"strength\" breaks its sample: the case "
                                "lists no effect failure");
     const std::string platen = measure(c, "platen", "force");

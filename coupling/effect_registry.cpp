@@ -401,10 +401,6 @@ std::vector<Effect> make_registry() {
     return r;
 }
 
-bool listed(const std::vector<std::string>& effects, const std::string& e) {
-    return std::find(effects.begin(), effects.end(), e) != effects.end();
-}
-
 std::string names_of_all() {
     std::vector<std::string> names;
     for (const Effect& e : effect_registry())
@@ -501,6 +497,10 @@ void check_effect_keys(const core::CaseFile& c, const core::Shape& shape,
                "a scene with effects needs run.t_end > 0");
     for (const Effect& e : effect_registry())
         if (e.check && listed(effects, e.name)) e.check(c, shape);
+}
+
+bool listed(const std::vector<std::string>& effects, const std::string& e) {
+    return std::find(effects.begin(), effects.end(), e) != effects.end();
 }
 
 } // namespace abrade::coupling

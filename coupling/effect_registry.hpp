@@ -46,6 +46,8 @@ const std::vector<Effect>& effect_registry();
 const Effect* find_effect(const std::string& name);
 /// True when any of the effects runs in the mechanical step loop.
 bool any_mechanical(const std::vector<std::string>& effects);
+/// Whether the effect is in the list (sorted or not).
+bool listed(const std::vector<std::string>& effects, const std::string& effect);
 
 /// Checks a case's effects.list and its conditions: every name known, none twice,
 /// every need met, no exclusion broken, each condition's type, set and keys

@@ -106,10 +106,7 @@ void check_memory_budget(const core::CaseFile& c, const core::PackingParams& p) 
             if (name == "MemAvailable:") available = kb * 1024.0;
     }
     if (available <= 0) return; // not known: nothing to say
-    const double n = static_cast<double>(
-        p.target_count > 0 ? p.target_count
-                           : core::count_for_mean_radius(p.shape, p.radius_mean, p.dispersion,
-                                                         p.packing_fraction));
+    const double n = static_cast<double>(core::element_count(p));
     const double need = kBase + kPerElement * n;
     if (need <= available) return;
     std::ostringstream os;
@@ -129,8 +126,7 @@ fs::path results_dir(const RunOptions& o, const core::CaseFile& c) {
 void check_mechanics_keys(const core::CaseFile& c, const std::vector<std::string>& effects) {
     if (c.has("initial.strain") && c.reals("initial.strain").size() != 3)
         c.fail("initial.strain", "expected three values [ex, ey, ez]");
-    if (!c.string("run.stop_column").empty() &&
-        std::find(effects.begin(), effects.end(), "failure") == effects.end())
+    if (!c.string("run.stop_column").empty() && !listed(effects, "failure"))
         c.fail("run.stop_column", "it ends a test to failure once the sample has broken: "
                                   "the case has no effect failure");
     if (any_mechanical(effects)) return;
@@ -221,7 +217,7 @@ std::vector<std::string> result_warnings(const nlohmann::json& s, const core::Ca
     std::vector<std::string> out;
     // A temperature the material cannot have, from a case without the melting effect
     // (the paper's fixed patch, or a scene that leaves it out).
-    const bool melting = std::find(effects.begin(), effects.end(), "melting") != effects.end();
+    const bool melting = listed(effects, "melting");
     const double melt = c.real("material.melting_temperature");
     if (!melting && s.contains("peak_temperature_C") && s["peak_temperature_C"] > melt) {
         std::ostringstream os;

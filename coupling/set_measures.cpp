@@ -65,10 +65,7 @@ bool thermal(const std::string& q) {
 } // namespace
 
 void check_measure_keys(const core::CaseFile& c, const std::vector<std::string>& effects) {
-    const auto listed = [&effects](const char* e) {
-        return std::find(effects.begin(), effects.end(), e) != effects.end();
-    };
-    const bool has_mechanics = any_mechanical(effects), has_heat = listed("conduction");
+    const bool has_mechanics = any_mechanical(effects), has_heat = listed(effects, "conduction");
     for (const std::string& name : c.names("measure")) {
         const std::string k = "measure." + name + ".";
         if (!c.has(k + "set")) c.fail(k + "quantities", "measure '" + name + "' needs a set");
@@ -77,7 +74,7 @@ void check_measure_keys(const core::CaseFile& c, const std::vector<std::string>&
             if (heat ? !has_heat : !has_mechanics)
                 c.fail(k + "quantities", "the scene computes no " + x +
                                              (heat ? " (no conduction)" : " (no mechanics)"));
-            if ((x == "beam_stress" || x == "stress") && !listed("beams"))
+            if ((x == "beam_stress" || x == "stress") && !listed(effects, "beams"))
                 c.fail(k + "quantities", "the scene has no beams (effect beams)");
         }
     }

@@ -1,6 +1,7 @@
 #include "coupling/workpieces.hpp"
 
 #include "core/errors.hpp"
+#include "coupling/effect_registry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,10 +21,6 @@ Vec3 direction(const core::CaseFile& c, const std::string& k) {
     const Vec3 d(v[0], v[1], v[2]);
     if (!(d.norm() > 0)) c.fail(k, "a direction needs a length");
     return d.normalized();
-}
-
-bool listed(const std::vector<std::string>& effects, const char* name) {
-    return std::find(effects.begin(), effects.end(), name) != effects.end();
 }
 
 } // namespace
